@@ -1,0 +1,48 @@
+# The targets are the commands CI runs (.ci/run calls `make test` and `make check-generated`).
+PYTHON ?= python3
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+CASE   ?= 1
+
+.PHONY: install test test-fast lint format derive check-generated audit simulate bench validate clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+install: $(STAMP)
+
+test: $(STAMP)
+	$(PY) -m ruff check .
+	$(PY) -m pytest
+
+test-fast: $(STAMP)
+	$(PY) -m pytest -m "not slow"
+
+lint: $(STAMP)
+	$(PY) -m ruff check .
+	$(PY) -m ruff format --check .
+
+format: $(STAMP)
+	$(PY) -m ruff format .
+
+derive: $(STAMP)
+	$(VENV)/bin/lzeebe derive
+
+check-generated: $(STAMP)
+	$(VENV)/bin/lzeebe derive --check
+
+audit: $(STAMP)
+	$(VENV)/bin/lzeebe derive --report
+
+simulate: $(STAMP)
+	$(VENV)/bin/lzeebe simulate scenarios/case$(CASE).toml
+
+bench: $(STAMP)
+	$(PY) bench/derive.py
+
+clean:
+	rm -rf $(VENV) build *.egg-info .pytest_cache
