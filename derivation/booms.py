@@ -1,0 +1,74 @@
+"""Geometry of the booms and integration over their mass, Eqs. (22)–(23), (33)–(36).
+
+A point of boom i at distance x from C, in body components::
+
+    r_i + u_i = x e_i + φ_i(x) (q_{2i−1} n_i + q_{2i} k)                            (22), (23), (33)
+
+with e_i = (cos β_i, sin β_i, 0), n_i = (−sin β_i, cos β_i, 0), k = (0, 0, 1). An integral over
+the boom's mass ``dm_i = [ρ_i + M_i δ(x − ℓ_i)] dx`` of a polynomial in x and φ_i(x) is carried
+out by replacing each moment by its modal integral (:func:`modal_moment`).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+# Placeholders for the integration variable x and the mode shape φ_i(x) inside an integrand.
+X = sp.Symbol("x", real=True)
+PHI = sp.Symbol("varphi", real=True)
+
+
+def boom_axes(beta) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
+    """(e_i, n_i, k): along boom i, in-plane transverse, out of plane. Eqs. (22)–(23)."""
+    e = sp.Matrix([sp.cos(beta), sp.sin(beta), 0])
+    n = sp.Matrix([-sp.sin(beta), sp.cos(beta), 0])
+    return e, n, sp.Matrix([0, 0, 1])
+
+
+def boom_position(boom) -> sp.Matrix:
+    """r_i + u_i = x e_i + φ_i(x)(q_{2i−1} n_i + q_{2i} k), Eqs. (22)–(23), (33)."""
+    e, n, k = boom_axes(boom.beta)
+    return X * e + PHI * (boom.qv * n + boom.qw * k)
+
+
+def boom_elastic_velocity(boom) -> sp.Matrix:
+    """u̇_i = φ_i(x)(q̇_{2i−1} n_i + q̇_{2i} k), relative to the body axes, Eq. (23)."""
+    _, n, k = boom_axes(boom.beta)
+    return PHI * (boom.pv * n + boom.pw * k)
+
+
+def boom_tip_position(boom) -> sp.Matrix:
+    """r_i(ℓ_i) + u_i(ℓ_i) with φ_i(ℓ_i) = phi_i, Eq. (72)."""
+    return boom_position(boom).subs({X: boom.ltip, PHI: boom.phi})
+
+
+def modal_moment(boom, a: int, b: int):
+    """∫ x^a φ_i^b dm_i as the report's modal integrals, Eqs. (34)–(36).
+
+    ∫ φ² dm = 1 (34), ∫ x φ dm = b_i (35), ∫ x² dm = J_i (36); ∫ φ dm = 0 by the report's
+    assumption that the mass centre does not move relative to xyz as the booms bend.
+    """
+    table = {(0, 2): sp.Integer(1), (1, 1): boom.b, (2, 0): boom.J, (0, 1): sp.Integer(0)}
+    if (a, b) not in table:
+        raise ValueError(f"no modal integral for ∫ x^{a} φ^{b} dm in the report's model")
+    return table[(a, b)]
+
+
+def integrate_over_boom(expr, boom):
+    """∫ expr dm_i for an expression polynomial in x and φ_i(x) (the placeholders X, PHI)."""
+    expr = sp.expand(expr)
+    if expr == 0:
+        return sp.Integer(0)
+    poly = sp.Poly(expr, X, PHI)
+    return sp.Add(*[c * modal_moment(boom, a, b) for (a, b), c in poly.terms()])
+
+
+def integrate_over_booms(fn, booms):
+    """Σ_i ∫ fn(boom_i) dm_i, element by element for a matrix-valued fn."""
+    total = None
+    for bm in booms:
+        val = fn(bm)
+        val = val.applyfunc(lambda e, bm=bm: integrate_over_boom(e, bm)) if isinstance(
+            val, sp.MatrixBase) else integrate_over_boom(val, bm)
+        total = val if total is None else total + val
+    return total

@@ -1,0 +1,87 @@
+"""Lagrange's equations for q and for the quasi-coordinates, Eqs. (40)–(62).
+
+The equations are formed as residuals in the accelerations ṗ and ω̇ (symbols ``dp``, ``domega``)
+and split into ``[A]·(ṗ, ω̇) = {X}`` by taking the Jacobian: nothing is typed in from the report.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .frames import euler_rate_matrix, local_vertical, orbit_normal, skew
+
+
+def time_derivative(expr, s):
+    """d/dt of an expression in (q, q̇ = p, ω): ∂/∂q·p + ∂/∂p·ṗ + ∂/∂ω·ω̇ (the chain rule)."""
+    pairs = list(zip(s.q, s.p)) + list(zip(s.p, s.dp)) + list(zip(s.omega, s.domega))
+    return sum(sp.diff(expr, a) * da for a, da in pairs)
+
+
+def elastic_equations(s, kinetic, potential, forces) -> sp.Matrix:
+    """d/dt(∂T/∂q̇_k) − ∂T/∂q_k + ∂V/∂q_k − Q_k = 0, Eqs. (40)–(41), as residuals.
+
+    T = T(ω, q, q̇): ω does not depend on q, so ∂T/∂q_k is taken at fixed ω.
+    """
+    rows = []
+    for k, (qk, pk) in enumerate(zip(s.q, s.p, strict=True)):
+        momentum = sp.diff(kinetic, pk)
+        rows.append(
+            time_derivative(momentum, s) - sp.diff(kinetic, qk) + sp.diff(potential, qk) - forces[k]
+        )
+    return sp.Matrix(rows)
+
+
+def gravity_torque(s, gravity_potential) -> sp.Matrix:
+    """{N}_G = [ℓ̃_a] ∂V_G/∂{ℓ_a}, Eqs. (47)–(48), from V_G.
+
+    A virtual rotation δφ of the body changes the body components of the fixed direction a by
+    δℓ_a = −δφ × ℓ_a = [ℓ̃_a]δφ, so δV_G = (∂V_G/∂ℓ_a)ᵀ[ℓ̃_a]δφ and the torque is
+    −[ℓ̃_a]ᵀ∂V_G/∂ℓ_a = [ℓ̃_a]∂V_G/∂ℓ_a.
+    """
+    la = local_vertical(s.dcm)
+    grad = sp.Matrix([sp.diff(gravity_potential, c) for c in la])
+    return skew(la) * grad
+
+
+def rotational_equations(s, kinetic, torque) -> sp.Matrix:
+    """d/dt(∂T/∂ω) + [ω̃] ∂T/∂ω − {N} = 0, Eq. (46), as residuals (Lagrange's equations in
+    quasi-coordinates; T has no explicit attitude dependence, so no further term appears)."""
+    w = sp.Matrix(s.omega)
+    h = sp.Matrix([sp.diff(kinetic, wi) for wi in s.omega])
+    return h.applyfunc(lambda e: time_derivative(e, s)) + skew(w) * h - torque
+
+
+def split_accelerations(s, residuals) -> tuple[sp.Matrix, sp.Matrix]:
+    """From residuals linear in (ṗ, ω̇): [A] = ∂res/∂(ṗ, ω̇) and {X} = −res at ṗ = ω̇ = 0."""
+    acc = list(s.dp) + list(s.domega)
+    a = residuals.jacobian(acc)
+    zero = {v: 0 for v in acc}
+    x = -residuals.xreplace(zero)
+    if any(sp.diff(a, v) != sp.zeros(*a.shape) for v in acc):
+        raise ValueError("the equations are not linear in the accelerations")
+    return a, x
+
+
+def euler_kinematics(s) -> sp.Matrix:
+    """{θ̇} = [Θ]⁻¹({ω} − Ω{ℓ_c}), Eq. (57), with [ℓ] of Eq. (10) in ℓ_c."""
+    from .frames import euler_dcm
+
+    theta_m = euler_rate_matrix(s.theta)
+    lc = orbit_normal(euler_dcm(s.theta))
+    inv = sp.simplify(theta_m.inv())
+    return inv * (sp.Matrix(s.omega) - s.glob("Omega") * lc)
+
+
+def mass_matrix_A(s, a_dyn) -> sp.Matrix:
+    """[A], Eq. (59): the dynamic block over the kinematic identities, for the Euler form."""
+    n = len(s.q)
+    m = a_dyn.shape[0]
+    full = sp.zeros(m + n + 3, m + n + 3)
+    full[:m, :m] = a_dyn
+    full[m:, m:] = sp.eye(n + 3)
+    return full
+
+
+def forcing_X(s, x_dyn, theta_rates) -> sp.Matrix:
+    """{X}, Eqs. (60)–(61): {Q*}, {N*}, {p}, [Θ]⁻¹({ω} − Ω{ℓ_c}), for the Euler form."""
+    return sp.Matrix.vstack(x_dyn, sp.Matrix(s.p), theta_rates)

@@ -1,0 +1,176 @@
+"""The report's closed forms, as transcribed in ``shared/paper/equations.md``: the *check*.
+
+Nothing here is used to build the equations; the derivation must reach these forms. The boom
+angles of the report are β = 0°, 120°, 240° (:func:`report_angles`).
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .frames import skew
+
+
+def report_angles(s) -> dict:
+    """β_1, β_2, β_3 = 0, 2π/3, 4π/3 (the report's spacecraft)."""
+    return {bm.beta: sp.Rational(2 * (bm.i - 1), 3) * sp.pi for bm in s.booms}
+
+
+def dcm_10(theta) -> sp.Matrix:
+    """[ℓ], Eq. (10)."""
+    s1, s2, s3 = (sp.sin(t) for t in theta)
+    c1, c2, c3 = (sp.cos(t) for t in theta)
+    return sp.Matrix(
+        [
+            [c2 * c3 - s1 * s2 * s3, c1 * s3, -s2 * c3 - s1 * c2 * s3],
+            [-c2 * s3 - s1 * s2 * c3, c1 * c3, s2 * s3 - s1 * c2 * c3],
+            [c1 * s2, s1, c1 * c2],
+        ]
+    )
+
+
+def theta_matrix_55(theta) -> sp.Matrix:
+    """[Θ], Eq. (55)."""
+    s1, s3 = sp.sin(theta[0]), sp.sin(theta[2])
+    c1, c3 = sp.cos(theta[0]), sp.cos(theta[2])
+    return sp.Matrix([[-c3, c1 * s3, 0], [s3, c1 * c3, 0], [0, s1, 1]])
+
+
+def inertia_37(s) -> sp.Matrix:
+    """[J] from Eq. (37) for β = 0°, 120°, 240°, as the matrix with −J_xy etc. off the diagonal."""
+    q1, q2, q3, q4, q5, q6 = s.q
+    b1, b2, b3 = (bm.b for bm in s.booms)
+    j1, j2, j3 = (bm.J for bm in s.booms)
+    h = s.hub
+    r3 = sp.sqrt(3)
+    half, quarter = sp.Rational(1, 2), sp.Rational(1, 4)
+    jxx = (h["xx"] + 3 * quarter * (j2 + j3) - r3 / 2 * (b2 * q3 - b3 * q5)
+           + q1**2 + q2**2 + quarter * q3**2 + q4**2 + quarter * q5**2 + q6**2)
+    jyy = (h["yy"] + j1 + quarter * (j2 + j3) + r3 / 2 * (b2 * q3 - b3 * q5)
+           + q2**2 + 3 * quarter * q3**2 + q4**2 + 3 * quarter * q5**2 + q6**2)
+    jzz = h["zz"] + j1 + j2 + j3 + q1**2 + q3**2 + q5**2
+    jxy = (h["xy"] - r3 / 4 * (j2 - j3) + b1 * q1 - half * (b2 * q3 + b3 * q5)
+           + r3 / 4 * (q3**2 - q5**2))
+    jxz = h["xz"] + b1 * q2 - half * (b2 * q4 + b3 * q6) - r3 / 2 * (q3 * q4 - q5 * q6)
+    jyz = h["yz"] + r3 / 2 * (b2 * q4 - b3 * q6) + q1 * q2 - half * (q3 * q4 + q5 * q6)
+    return sp.Matrix([[jxx, -jxy, -jxz], [-jxy, jyy, -jyz], [-jxz, -jyz, jzz]])
+
+
+def momentum_38(s) -> sp.Matrix:
+    """{K} from Eq. (38) for β = 0°, 120°, 240° (boom-3 signs of Kx as corrected in the sheet)."""
+    q1, q2, q3, q4, q5, q6 = s.q
+    p1, p2, p3, p4, p5, p6 = s.p
+    b1, b2, b3 = (bm.b for bm in s.booms)
+    r3 = sp.sqrt(3)
+    kx = (q1 * p2 - q2 * p1) + sp.Rational(1, 2) * (
+        q4 * p3 + (r3 * b2 - q3) * p4 + q6 * p5 - (r3 * b3 + q5) * p6)
+    ky = -b1 * p2 + sp.Rational(1, 2) * (
+        -r3 * q4 * p3 + (b2 + r3 * q3) * p4 + r3 * q6 * p5 + (b3 - r3 * q5) * p6)
+    kz = b1 * p1 + b2 * p3 + b3 * p5
+    return sp.Matrix([kx, ky, kz])
+
+
+def momentum_38_as_scanned(s) -> sp.Matrix:
+    """{K} with the scan's boom-3 terms of Kx: −q6 q̇5 − (√3 b3 − q5) q̇6 (the sheet's Note)."""
+    k = momentum_38(s)
+    q5, q6 = s.q[4], s.q[5]
+    p5, p6 = s.p[4], s.p[5]
+    r3 = sp.sqrt(3)
+    kx = k[0] - sp.Rational(1, 2) * (q6 * p5 - (r3 * s.booms[2].b + q5) * p6) + sp.Rational(
+        1, 2) * (-q6 * p5 - (r3 * s.booms[2].b - q5) * p6)
+    return sp.Matrix([kx, k[1], k[2]])
+
+
+def kinetic_21(s, inertia, momentum) -> sp.Expr:
+    """T = ½{ω}ᵀ[J]{ω} + {ω}ᵀ{K} + ½Σq̇_k², Eq. (21)."""
+    w = sp.Matrix(s.omega)
+    return (w.T * inertia * w)[0] / 2 + (w.T * momentum)[0] + sum(pk**2 for pk in s.p) / 2
+
+
+def gravity_torque_48(s, inertia) -> sp.Matrix:
+    """{N}_G, Eq. (48), with J_xy = −[J]_xy etc. and {ℓ_a} the first column of [ℓ]."""
+    jxx, jyy, jzz = inertia[0, 0], inertia[1, 1], inertia[2, 2]
+    jxy, jxz, jyz = -inertia[0, 1], -inertia[0, 2], -inertia[1, 2]
+    lx, ly, lz = s.dcm[:, 0]
+    om2 = 3 * s.glob("eps_G") * s.glob("Omega") ** 2
+    return om2 * sp.Matrix(
+        [
+            (jzz - jyy) * ly * lz + jxy * lx * lz - jxz * lx * ly + jyz * (lz**2 - ly**2),
+            (jxx - jzz) * lx * lz - jxy * ly * lz + jyz * lx * ly + jxz * (lx**2 - lz**2),
+            (jyy - jxx) * lx * ly + jxz * ly * lz - jyz * lx * lz + jxy * (ly**2 - lx**2),
+        ]
+    )
+
+
+def radiation_forces_74(s, forces_body) -> sp.Matrix:
+    """Q_R, Eq. (74) for β = 0°, 120°, 240°: Q1 = F1y φ1, Q2 = F1z φ1, Q3 = −½(√3F2x + F2y)φ2, …"""
+    f1, f2, f3 = forces_body
+    p1, p2, p3 = (bm.phi for bm in s.booms)
+    r3 = sp.sqrt(3)
+    return sp.Matrix(
+        [
+            f1[1] * p1,
+            f1[2] * p1,
+            -(r3 * f2[0] + f2[1]) * p2 / 2,
+            f2[2] * p2,
+            (r3 * f3[0] - f3[1]) * p3 / 2,
+            f3[2] * p3,
+        ]
+    )
+
+
+def radiation_torque_76(tips, forces_body) -> sp.Matrix:
+    """{N}_R = Σ_i [r_i(ℓ_i) + u_i(ℓ_i)] × F_i, Eqs. (75)–(76)."""
+    return sum((t.cross(f) for t, f in zip(tips, forces_body, strict=True)), sp.zeros(3, 1))
+
+
+def damping_84(s) -> sp.Matrix:
+    """Q_kD = −C_i q̇_k for both coordinates of boom i, Eq. (84) with C_i of (88)."""
+    return sp.Matrix([-s.booms[k // 2].C * pk for k, pk in enumerate(s.p)])
+
+
+def force_magnitude_68(flux_over_c, radius, c_diffuse) -> sp.Expr:
+    """|F| = (I/c) π r² (1 + (4/9) c_rd), Eq. (68)."""
+    return flux_over_c * sp.pi * radius**2 * (1 + sp.Rational(4, 9) * c_diffuse)
+
+
+def generalized_force_44(s, inertia, momentum, potential, forces, kstar) -> sp.Matrix:
+    """Q*_k = Q_k − ∂V/∂q_k + ½ωᵀ[∂J/∂q_k]ω + ωᵀ{∂K/∂q_k} − ({d[K*]/dt}ᵀω)_k, Eq. (44)."""
+    w = sp.Matrix(s.omega)
+    p = sp.Matrix(s.p)
+    kdot = sum((kstar.diff(qk) * pk for qk, pk in zip(s.q, s.p, strict=True)),
+               sp.zeros(*kstar.shape))
+    rows = []
+    for k, qk in enumerate(s.q):
+        rows.append(
+            forces[k] - sp.diff(potential, qk) + (w.T * inertia.diff(qk) * w)[0] / 2
+            + (w.T * momentum.diff(qk))[0] - (kdot.T * w)[k]
+        )
+
+    return sp.Matrix(rows)
+
+
+def moment_52(s, inertia, momentum, torque) -> sp.Matrix:
+    """{N*} = {N}_G + {N}_R − [J̇]{ω} − [ω̃]([J]{ω} + {K}), Eqs. (52)–(53)."""
+    w = sp.Matrix(s.omega)
+    jdot = sum((inertia.diff(qk) * pk for qk, pk in zip(s.q, s.p, strict=True)), sp.zeros(3, 3))
+    return torque - jdot * w - skew(w) * (inertia * w + momentum)
+
+
+def block_A_59(s, inertia, kstar) -> sp.Matrix:
+    """The dynamic block of [A], Eq. (59): [[1, [K*]ᵀ], [[K*], [J]]]."""
+    n = len(s.q)
+    top = sp.Matrix.hstack(sp.eye(n), kstar.T)
+    bottom = sp.Matrix.hstack(kstar, inertia)
+    return sp.Matrix.vstack(top, bottom)
+
+
+def jacobi_section9(s, inertia, momentum, potential) -> sp.Expr:
+    """h = T2 − T0 + V, equations.md §9, with ω_r = ω − Ωℓ_c."""
+    omega = s.glob("Omega")
+    lc = s.dcm[:, 2]
+    wr = sp.Matrix(s.omega) - omega * lc
+    kx = momentum  # {K} = [K*]q̇ is already linear in q̇
+    t2 = (wr.T * inertia * wr)[0] / 2 + (wr.T * kx)[0] + sum(pk**2 for pk in s.p) / 2
+    t0 = omega**2 * (lc.T * inertia * lc)[0] / 2
+    return t2 - t0 + potential
