@@ -1,0 +1,411 @@
+"""Scenario files: the shipped cases, every kind of bad input, overrides, defaults."""
+
+import json
+import math
+import tomllib
+from pathlib import Path
+
+import pytest
+from lzeebe.runtime.scenario import (
+    SCHEMA,
+    ScenarioError,
+    load_scenario,
+    orbit_radius_m,
+    orbital_rate_rad_s,
+    resolve_scenario,
+    schema_markdown,
+)
+
+SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
+
+BOOMS = """
+[[booms]]
+angle_deg = 0.0
+[[booms]]
+angle_deg = 120.0
+[[booms]]
+angle_deg = 240.0
+"""
+
+
+def write(tmp_path, text, name="s.toml"):
+    p = tmp_path / name
+    p.write_text(text, encoding="utf-8")
+    return p
+
+
+def problems(tmp_path, text, overrides=()):
+    """The ScenarioError for `text`; its message must name the file."""
+    p = write(tmp_path, text)
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(p, overrides)
+    err = info.value
+    assert str(err).startswith(f"scenario {p}: {len(err.problems)} problem")
+    assert err.path == str(p)
+    return err.problems
+
+
+def one_problem(tmp_path, text, overrides=()):
+    found = problems(tmp_path, text, overrides)
+    assert len(found) == 1, found
+    return found[0]
+
+
+@pytest.mark.parametrize("case", ["case1", "case2a", "case2b"])
+def test_shipped_scenarios_load(case):
+    s = load_scenario(SCENARIOS / f"{case}.toml")
+    assert s["name"] == case
+    assert [b["angle_deg"] for b in s["booms"]] == [0.0, 120.0, 240.0]
+    assert [b["diffuse_reflection"] for b in s["booms"]] == [0.1, 0.5, 0.9]
+    assert s["run"]["orbits"] == 20.0
+    assert s["initial"]["q"] == [0.0] * 6
+    # each file is complete and explicit: resolving adds no key that the file does not hold
+    raw = tomllib.loads((SCENARIOS / f"{case}.toml").read_text(encoding="utf-8"))
+    assert raw == s
+
+
+def test_shipped_cases_follow_the_report():
+    c1, c2a, c2b = (load_scenario(SCENARIOS / f"{c}.toml") for c in ("case1", "case2a", "case2b"))
+    assert c1["initial"]["frame"] == "inertial"
+    assert (c1["orbit"]["inclination_deg"], c1["orbit"]["sun_longitude_deg"]) == (60.0, 0.0)
+    o = c2a["orbit"]
+    assert (o["inclination_deg"], o["node_deg"], o["sun_longitude_deg"]) == (66.5, 180.0, 90.0)
+    assert c2a["initial"]["frame"] == "orbital"
+    assert c2b["initial"]["theta_deg"] == [0.0, 5.0, 0.0]
+    assert c2b["orbit"]["inclination_deg"] == 60.0
+
+
+def test_defaults_filled(tmp_path):
+    s = load_scenario(write(tmp_path, BOOMS, "minimal.toml"))
+    assert s["name"] == "minimal"
+    assert s["orbit"]["altitude_m"] == 750e3 and "radius_m" not in s["orbit"]
+    assert s["orbit"]["mu_m3_s2"] == 3.986004418e14
+    assert s["hub"]["inertia_kg_m2"] == dict(xx=8.0, yy=8.0, zz=12.0, xy=0.0, xz=0.0, yz=0.0)
+    b = s["booms"][1]
+    assert b == dict(
+        angle_deg=120.0,
+        length_m=25.0,
+        root_radius_m=0.0,
+        mass_per_length_kg_m=0.04,
+        EI_N_m2=5.0,
+        tip_mass_kg=1.5,
+        balloon_radius_m=1.5,
+        specular_reflection=0.0,
+        diffuse_reflection=0.1,
+        damping_ratio=0.01,
+    )
+    env = s["environment"]
+    assert env["solar_flux_W_m2"] == 1358.0 and env["speed_of_light_m_s"] == 299792458.0
+    assert env["shadow"] == "cylindrical" and env["damping"] is True
+    assert s["initial"] == dict(
+        frame="orbital", theta_deg=[0.0] * 3, theta_rate_deg_s=[0.0] * 3, q=[0.0] * 6,
+        q_rate=[0.0] * 6,
+    )  # fmt: skip
+    assert "tip_deflection_m" not in s["initial"]
+    assert s["run"] == dict(
+        orbits=20.0, output_step_s=10.0, rtol=1e-9, atol=1e-12, attitude="quaternion",
+        integrator="cvodes", rk4_step_s=1.0,
+    )  # fmt: skip
+    assert set(s) == {"name", "orbit", "hub", "booms", "environment", "initial", "run"}
+
+
+def test_every_schema_key_is_resolved(tmp_path):
+    s = load_scenario(write(tmp_path, BOOMS))
+    for k in SCHEMA:
+        if k.path in ("orbit.radius_m", "run.duration_s", "initial.tip_deflection_m"):
+            continue
+        node = s
+        for part in k.path.split("."):
+            node = node["booms"][0] if part == "booms" else node[part]
+
+
+def test_orbit_helpers(tmp_path):
+    s = load_scenario(write(tmp_path, BOOMS))
+    assert orbit_radius_m(s) == 7128137.0
+    assert orbital_rate_rad_s(s) == pytest.approx(1.04907e-3, rel=1e-5)
+    assert 2 * math.pi / orbital_rate_rad_s(s) == pytest.approx(5989.3, abs=0.1)
+    s = load_scenario(write(tmp_path, "[orbit]\nradius_m = 7.0e6\n" + BOOMS))
+    assert orbit_radius_m(s) == 7.0e6 and "altitude_m" not in s["orbit"]
+
+
+def test_integers_accepted_as_floats(tmp_path):
+    s = load_scenario(write(tmp_path, "[orbit]\naltitude_m = 800000\n" + BOOMS))
+    assert s["orbit"]["altitude_m"] == 800e3 and isinstance(s["orbit"]["altitude_m"], float)
+    assert isinstance(s["booms"][0]["angle_deg"], float)
+
+
+def test_resolved_round_trips_through_json(tmp_path):
+    s = load_scenario(SCENARIOS / "case2b.toml")
+    back = json.loads(json.dumps(s))
+    assert back == s
+    # params.json content is itself a valid scenario that resolves to the same thing
+    assert resolve_scenario(back, "params.json") == s
+
+
+def test_unknown_key_with_suggestion(tmp_path):
+    msg = one_problem(tmp_path, "[orbit]\naltitud_m = 7e5\n" + BOOMS)
+    assert "orbit.altitud_m" in msg and "unknown key" in msg and "orbit.altitude_m" in msg
+    msg = one_problem(tmp_path, "[orbit]\norbits = 3\n" + BOOMS)
+    assert "orbit.orbits" in msg and "did you mean run.orbits" in msg
+    msg = one_problem(tmp_path, "[enviroment]\nradiation = false\n" + BOOMS)
+    assert "enviroment" in msg and "did you mean environment" in msg
+    msg = one_problem(tmp_path, BOOMS + "lenght_m = 20.0\n")
+    assert "booms[3].lenght_m" in msg and "booms[3].length_m" in msg
+
+
+def test_wrong_type(tmp_path):
+    msg = one_problem(tmp_path, '[orbit]\ninclination_deg = "60"\n' + BOOMS)
+    assert "orbit.inclination_deg" in msg and "expected a number" in msg
+    msg = one_problem(tmp_path, '[environment]\nradiation = "true"\n' + BOOMS)
+    assert "environment.radiation" in msg and "true or false" in msg
+    msg = one_problem(tmp_path, "[environment]\nradiation = 1\n" + BOOMS)
+    assert "environment.radiation" in msg
+    msg = one_problem(tmp_path, "[orbit]\naltitude_m = true\n" + BOOMS)  # a bool is no number
+    assert "orbit.altitude_m" in msg
+    msg = one_problem(tmp_path, "orbit = 3\n" + BOOMS)
+    assert "orbit" in msg and "table" in msg
+    msg = one_problem(tmp_path, "[booms]\nangle_deg = 0.0\n")
+    assert "booms" in msg and "[[booms]]" in msg
+
+
+def test_missing_angle(tmp_path):
+    msg = one_problem(tmp_path, BOOMS + "[[booms]]\nlength_m = 20.0\n")
+    assert msg.startswith("booms[4].angle_deg") and "missing" in msg
+
+
+@pytest.mark.parametrize(
+    "key, value, expected",
+    [
+        ("length_m", "-1.0", "> 0"),
+        ("length_m", "0.0", "> 0"),
+        ("mass_per_length_kg_m", "-0.04", "> 0"),
+        ("EI_N_m2", "0", "> 0"),
+        ("tip_mass_kg", "-1.5", ">= 0"),
+        ("balloon_radius_m", "-1", ">= 0"),
+        ("root_radius_m", "-0.1", ">= 0"),
+        ("damping_ratio", "1.5", "in [0, 1]"),
+        ("damping_ratio", "-0.01", "in [0, 1]"),
+        ("diffuse_reflection", "1.1", "in [0, 1]"),
+        ("specular_reflection", "-0.1", "in [0, 1]"),
+    ],
+)
+def test_non_physical_boom_values(tmp_path, key, value, expected):
+    text = BOOMS.replace("angle_deg = 120.0", f"angle_deg = 120.0\n{key} = {value}")
+    msg = one_problem(tmp_path, text)
+    assert msg.startswith(f"booms[2].{key} = ") and expected in msg
+
+
+def test_damping_ratio_message(tmp_path):
+    text = BOOMS.replace("angle_deg = 0.0", "angle_deg = 0.0\ndamping_ratio = 1.5")
+    msg = one_problem(tmp_path, text)
+    assert msg == "booms[1].damping_ratio = 1.5: expected a number in [0, 1]"
+
+
+def test_reflection_sum(tmp_path):
+    text = BOOMS + "specular_reflection = 0.6\ndiffuse_reflection = 0.6\n"
+    msg = one_problem(tmp_path, text)
+    assert "booms[3]" in msg and "specular_reflection + diffuse_reflection" in msg
+
+
+@pytest.mark.parametrize("bad", ["nan", "inf", "-inf"])
+def test_nan_and_inf(tmp_path, bad):
+    msg = one_problem(tmp_path, f"[environment]\nsolar_flux_W_m2 = {bad}\n" + BOOMS)
+    assert "environment.solar_flux_W_m2" in msg and "finite" in msg
+    msg = one_problem(tmp_path, f"[initial]\ntheta_deg = [0.0, {bad}, 0.0]\n" + BOOMS)
+    assert "initial.theta_deg" in msg and "item 2" in msg
+
+
+def test_zero_booms(tmp_path):
+    msg = one_problem(tmp_path, "[orbit]\naltitude_m = 7e5\n")
+    assert msg.startswith("booms") and "at least one" in msg
+    msg = one_problem(tmp_path, "booms = []\n")
+    assert msg.startswith("booms") and "at least one" in msg
+
+
+@pytest.mark.parametrize(
+    "key, value",
+    [
+        ("theta_deg", "[0.0, 0.0]"),
+        ("theta_rate_deg_s", "[0, 0, 0, 0]"),
+        ("q", "[0.0, 0.0, 0.0, 0.0]"),
+        ("q_rate", "[0.0]"),
+        ("tip_deflection_m", "[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]"),
+        ("q", "0.0"),
+    ],
+)
+def test_list_of_wrong_length(tmp_path, key, value):
+    msg = one_problem(tmp_path, f"[initial]\n{key} = {value}\n" + BOOMS)
+    assert msg.startswith(f"initial.{key} = ")
+    assert ("list of 3 numbers" if "theta" in key else "list of 6 numbers") in msg
+
+
+def test_list_length_follows_boom_count(tmp_path):
+    text = "[initial]\nq = [0.0, 0.1]\n[[booms]]\nangle_deg = 0.0\n"
+    assert load_scenario(write(tmp_path, text))["initial"]["q_rate"] == [0.0, 0.0]
+
+
+@pytest.mark.parametrize(
+    "section, key, value",
+    [
+        ("initial", "frame", '"body"'),
+        ("environment", "shadow", '"conical"'),
+        ("run", "attitude", '"euler-angles"'),
+        ("run", "integrator", '"rk45"'),
+    ],
+)
+def test_bad_enum(tmp_path, section, key, value):
+    msg = one_problem(tmp_path, f"[{section}]\n{key} = {value}\n" + BOOMS)
+    assert msg.startswith(f"{section}.{key} = {value}: expected ")
+
+
+def test_enum_suggestion(tmp_path):
+    msg = one_problem(tmp_path, '[run]\nintegrator = "rk4gill"\n' + BOOMS)
+    assert 'did you mean "rk4-gill"' in msg
+
+
+@pytest.mark.parametrize(
+    "text, words",
+    [
+        ("[orbit]\naltitude_m = 7e5\nradius_m = 7e6\n", ["altitude_m", "radius_m"]),
+        ("[run]\norbits = 2\nduration_s = 100\n", ["orbits", "duration_s"]),
+        ("[initial]\nq = [0,0,0,0,0,0]\ntip_deflection_m = [0,0,0,0,0,0]\n", ["tip_deflection_m"]),
+    ],
+)
+def test_conflicting_keys(tmp_path, text, words):
+    msg = one_problem(tmp_path, text + BOOMS)
+    assert "only one" in msg and all(w in msg for w in words)
+
+
+@pytest.mark.parametrize(
+    "text, key",
+    [
+        ("[orbit]\naltitude_m = 0\n", "orbit.altitude_m"),
+        ("[orbit]\naltitude_m = -5\n", "orbit.altitude_m"),
+        ("[orbit]\nradius_m = 6.0e6\n", "orbit.radius_m"),
+        ("[run]\nrtol = 0\n", "run.rtol"),
+        ("[run]\natol = -1e-12\n", "run.atol"),
+        ("[run]\noutput_step_s = 0\n", "run.output_step_s"),
+        ("[run]\norbits = 0\n", "run.orbits"),
+        ("[hub]\ninertia_kg_m2 = { xx = -1.0 }\n", "hub.inertia_kg_m2.xx"),
+        ("[hub]\ninertia_kg_m2 = { xx = 1.0, yy = 1.0, zz = 10.0 }\n", "hub.inertia_kg_m2"),
+        ('name = "a/b"\n', "name"),
+        ('[initial]\nframe = "inertial"\ntheta_rate_deg_s = [0, 0, 1]\n', "initial.theta_rate"),
+    ],
+)
+def test_other_bad_values(tmp_path, text, key):
+    assert one_problem(tmp_path, text + BOOMS).startswith(key)
+
+
+def test_toml_syntax_error(tmp_path):
+    msg = one_problem(tmp_path, "[orbit\naltitude_m = 7e5\n")
+    assert "TOML syntax error" in msg and "line 1" in msg
+
+
+def test_missing_file(tmp_path):
+    p = tmp_path / "nowhere.toml"
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(p)
+    assert str(p) in str(info.value) and "not found" in str(info.value)
+
+
+def test_all_problems_in_one_error(tmp_path):
+    text = """
+name = 3
+[orbit]
+altitud_m = 7e5
+[environment]
+shadow = "conical"
+[initial]
+theta_deg = [0.0]
+[run]
+rtol = nan
+[[booms]]
+angle_deg = 0.0
+length_m = -25.0
+[[booms]]
+damping_ratio = 2.0
+"""
+    found = problems(tmp_path, text)
+    keys = [
+        "name",
+        "orbit.altitud_m",
+        "booms[1].length_m",
+        "booms[2].angle_deg",
+        "booms[2].damping_ratio",
+        "environment.shadow",
+        "initial.theta_deg",
+        "run.rtol",
+    ]
+    assert len(found) == len(keys)
+    assert all(any(p.startswith(k) for p in found) for k in keys), found
+    text_ = str(ScenarioError("f.toml", found))
+    assert text_.splitlines()[0] == f"scenario f.toml: {len(keys)} problems:"
+    assert len(text_.splitlines()) == 1 + len(keys)
+
+
+def test_overrides(tmp_path):
+    case = SCENARIOS / "case1.toml"
+    s = load_scenario(
+        case,
+        [
+            "orbit.altitude_m=800e3",
+            "booms[2].tip_mass_kg=2",
+            "booms.damping_ratio=0.05",
+            "initial.frame=orbital",  # bare string
+            "initial.theta_deg=[0, 5, 0]",
+            "environment.radiation=false",
+            "name=case1 variant",
+            "hub.inertia_kg_m2.zz=13",
+        ],
+    )
+    assert s["orbit"]["altitude_m"] == 800e3
+    assert [b["tip_mass_kg"] for b in s["booms"]] == [1.5, 2.0, 1.5]
+    assert [b["damping_ratio"] for b in s["booms"]] == [0.05] * 3
+    assert s["initial"]["frame"] == "orbital" and s["initial"]["theta_deg"] == [0.0, 5.0, 0.0]
+    assert s["environment"]["radiation"] is False and s["name"] == "case1 variant"
+    assert s["hub"]["inertia_kg_m2"]["zz"] == 13.0
+
+
+def test_override_replaces_the_alternative(tmp_path):
+    s = load_scenario(SCENARIOS / "case1.toml", ["run.duration_s=600", "orbit.radius_m=7.2e6"])
+    assert s["run"]["duration_s"] == 600.0 and "orbits" not in s["run"]
+    assert s["orbit"]["radius_m"] == 7.2e6 and "altitude_m" not in s["orbit"]
+    p = write(tmp_path, "[run]\nduration_s = 100.0\n" + BOOMS)
+    run = load_scenario(p, ["run.orbits=2"])["run"]
+    assert run["orbits"] == 2.0 and "duration_s" not in run
+
+
+def test_bad_overrides(tmp_path):
+    case = SCENARIOS / "case1.toml"
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(
+            case,
+            [
+                "orbit.altitud=1",
+                "booms[4].length_m=2",
+                "booms[0].length_m=2",
+                "no-equals-sign",
+                "run.rtol=-1",
+            ],
+        )
+    found = info.value.problems
+    assert len(found) == 5, found
+    assert "orbit.altitud" in found[0] and "did you mean orbit.altitude_m" in found[0]
+    assert "booms[4]" in found[1] and "counted from 1" in found[1]
+    assert "booms[0]" in found[2]
+    assert "section.key=value" in found[3]
+    assert found[4].startswith("run.rtol = -1")
+    assert str(case) in str(info.value)
+
+
+def test_override_value_is_validated(tmp_path):
+    msg = one_problem(tmp_path, BOOMS, ["booms[3].diffuse_reflection=1.5"])
+    assert msg.startswith("booms[3].diffuse_reflection = 1.5")
+
+
+def test_schema_markdown():
+    md = schema_markdown()
+    for k in SCHEMA:
+        assert f"`{k.path.split('.', 1)[-1]}`" in md
+    assert "### [orbit]" in md and "### [[booms]]" in md and "**required**" in md
+    assert "| `altitude_m` | number > 0 | `750000` | m |" in md
