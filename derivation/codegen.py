@@ -1,0 +1,220 @@
+"""SymPy → CasADi: the derived equations as named CasADi functions, one set per attitude form.
+
+The translation walks the expression graph after ``sympy.cse`` and builds CasADi SX node by
+node (no string evaluation). The dynamics are derived in the direction cosines [ℓ]; an attitude
+form supplies only [ℓ] and the attitude rates::
+
+    euler       attitude = (θ1, θ2, θ3):      [ℓ] of Eq. (10),  θ̇ = [Θ]⁻¹(ω − Ωℓ_c)   (57)
+    quaternion  attitude = (e0, e1, e2, e3):  [ℓ] = C(e)/|e|²,  ė = ½ e ⊗ (ω − Ωℓ_c)
+
+Every function takes SI numbers: x (state, order in the manifest), t [s], p (parameters, order
+in the manifest), ν (sunlit fraction, 0..1).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import sympy as sp
+
+from . import frames
+
+FUNCTION_DOCS = {
+    "A": "[A](x, t, p): the mass matrix of Eq. (59), n_x × n_x",
+    "X": "{X}(x, t, p, ν): the forcing of Eqs. (60)–(61)",
+    "f": "ẋ = [A]⁻¹{X} (Eq. 62) by the Schur complement on [J] − [K*][K*]ᵀ",
+    "jac_X_x": "∂{X}/∂x",
+    "jac_f_x": "∂f/∂x",
+    "inertia": "[J](x, p), kg m² (Eq. 37)",
+    "momentum": "{K}(x, p), kg m²/s (Eq. 38)",
+    "jacobi": "Jacobi integral h(x, t, p), J (equations.md §9; conserved only without "
+    "radiation, damping and the axial-force term)",
+    "tips": "tip positions r_i + u_i (3 × n_booms, m, body axes) and deflections (v_i, w_i) "
+    "(2 × n_booms, m)",
+    "dcm": "[ℓ](x): body components of the orbital axes a, b, c as columns",
+}
+
+
+class Translator:
+    """Builds CasADi expressions from SymPy expressions over a symbol environment."""
+
+    def __init__(self, env: dict):
+        self.env = dict(env)
+        self.memo: dict = {}
+        self.calls = 0
+
+    def __call__(self, e):
+        if e in self.memo:
+            return self.memo[e]
+        out = self._convert(e)
+        self.memo[e] = out
+        return out
+
+    def _convert(self, e):
+        if e.is_Symbol:
+            if e not in self.env:
+                raise KeyError(f"symbol {e} has no CasADi value (not a state, parameter or input)")
+            return self.env[e]
+        if e.is_Number or e.is_NumberSymbol:
+            return ca.SX(float(e))
+        if e.is_Add:
+            terms = [self(a) for a in e.args]
+            out = terms[0]
+            for term in terms[1:]:
+                out = out + term
+            return out
+        if e.is_Mul:
+            factors = [self(a) for a in e.args]
+            out = factors[0]
+            for fac in factors[1:]:
+                out = out * fac
+            return out
+        if e.is_Pow:
+            base, ex = e.args
+            b = self(base)
+            if ex == sp.Rational(1, 2):
+                return ca.sqrt(b)
+            if ex == -1:
+                return 1 / b
+            if ex.is_Integer:
+                n = int(ex)
+                return ca.constpow(b, n) if n > 0 else 1 / ca.constpow(b, -n)
+            return ca.power(b, self(ex))
+        funcs = {sp.sin: ca.sin, sp.cos: ca.cos, sp.tan: ca.tan}
+        if e.func in funcs:
+            return funcs[e.func](self(e.args[0]))
+        raise TypeError(f"no CasADi translation for {e.func.__name__}: {e}")
+
+    def translate(self, exprs: list) -> list:
+        """Translate a list of scalar expressions, sharing common subexpressions (sympy.cse)."""
+        # Fresh names per call: the memo must never see one cse symbol stand for two values.
+        self.calls += 1
+        names = sp.numbered_symbols(f"cse{self.calls}_", real=True)
+        repl, reduced = sp.cse(exprs, symbols=names, order="canonical")
+        for sym, sub in repl:
+            self.env[sym] = self(sub)
+        return [self(r) for r in reduced]
+
+
+def _matrix(values, shape):
+    rows, cols = shape
+    return ca.vertcat(*[ca.horzcat(*values[r * cols:(r + 1) * cols]) for r in range(rows)])
+
+
+@dataclass
+class FormFunctions:
+    form: str
+    states: list[str]
+    functions: dict  # name → ca.Function
+
+
+def state_names(model, form: str) -> list[str]:
+    """The state order of Eq. (58), with the attitude block of the form."""
+    n = model.n_q
+    att = ["theta1", "theta2", "theta3"] if form == "euler" else ["e0", "e1", "e2", "e3"]
+    return ([f"p{k}" for k in range(1, n + 1)] + ["wx", "wy", "wz"]
+            + [f"q{k}" for k in range(1, n + 1)] + att)
+
+
+def build_functions(d, form: str) -> FormFunctions:
+    """All CasADi functions of one attitude form, named ``<model>_<form>_<name>``."""
+    model, s = d.model, d.symbols
+    n = model.n_q
+    names = state_names(model, form)
+    nx = len(names)
+    x = ca.SX.sym("x", nx)
+    t = ca.SX.sym("t")
+    p = ca.SX.sym("p", len(s.parameters))
+    nu = ca.SX.sym("nu")
+
+    env = {sym: p[j] for j, sym in enumerate(s.parameters)}
+    env.update({sym: x[k] for k, sym in enumerate(s.p)})
+    env.update({sym: x[n + j] for j, sym in enumerate(s.omega)})
+    env.update({sym: x[n + 3 + k] for k, sym in enumerate(s.q)})
+    env.update({s.t: t, s.nu: nu})
+    att = x[2 * n + 3:]
+    if form == "euler":
+        att_syms = s.theta
+        ell_expr = d["ell_euler"]
+    else:
+        att_syms = s.quat
+        ell_expr = frames.quaternion_dcm(s.quat)
+    env.update({sym: att[j] for j, sym in enumerate(att_syms)})
+
+    # [ℓ] from the attitude, then the Sun line {s_b} = [ℓ] s_orbital(t) once.
+    tr = Translator(env)
+    ell = tr.translate(list(ell_expr))
+    tr.env.update({sym: ell[j] for j, sym in enumerate(s.dcm)})
+    sun = tr.translate(list(d["sun_body"]))
+    tr.env.update({sym: sun[j] for j, sym in enumerate(s.sun)})
+
+    if form == "euler":
+        rates_expr = d["theta_rates"]
+    else:
+        lc = s.dcm[:, 2]
+        wr = sp.Matrix(s.omega) - s.glob("Omega") * lc
+        rates_expr = frames.quaternion_rates(s.quat, wr)
+
+    m = n + 3
+    blocks = {
+        "A_dyn": list(d["A_dyn"]),
+        "X_dyn": list(d["Q_star"]) + list(d["N_star"]),
+        "rates": list(rates_expr),
+        "h": [d["h"]],
+        "K": list(d["K"]),
+        "tips": [c for tip in d["tips"] for c in tip],
+    }
+    flat, index = [], {}
+    for key, vals in blocks.items():
+        index[key] = (len(flat), len(flat) + len(vals))
+        flat += vals
+    cas = tr.translate(flat)
+
+    def part(key):
+        a, b = index[key]
+        return cas[a:b]
+
+    a_dyn = _matrix(part("A_dyn"), (m, m))
+    x_dyn = ca.vertcat(*part("X_dyn"))
+    rates = ca.vertcat(*part("rates"))
+    x_full = ca.vertcat(x_dyn, x[:n], rates)
+    a_full = ca.SX.eye(nx)
+    a_full[:m, :m] = a_dyn
+
+    # f = [A]⁻¹{X} by blocks: ṗ + K*ᵀω̇ = Q*, K*ṗ + Jω̇ = N*  ⇒  (J − K*K*ᵀ)ω̇ = N* − K*Q*.
+    kstar = a_dyn[n:, :n]
+    inertia = a_dyn[n:, n:]
+    q_star, n_star = x_dyn[:n], x_dyn[n:]
+    schur = inertia - ca.mtimes(kstar, kstar.T)
+    domega = ca.solve(schur, n_star - ca.mtimes(kstar, q_star))
+    dp = q_star - ca.mtimes(kstar.T, domega)
+    xdot = ca.vertcat(dp, domega, x[:n], rates)
+    xdot = ca.cse(xdot)
+
+    tips = _matrix(part("tips"), (len(s.booms), 3)).T
+    defl = ca.vertcat(
+        ca.horzcat(*[tr(bm.phi * bm.qv) for bm in s.booms]),
+        ca.horzcat(*[tr(bm.phi * bm.qw) for bm in s.booms]),
+    )
+    ell_m = _matrix(ell, (3, 3))
+
+    pre = f"{model.name}_{form}_"
+    fx = ["x", "t", "p", "nu"]
+    funcs = {
+        "A": ca.Function(pre + "A", [x, t, p], [a_full], ["x", "t", "p"], ["A"]),
+        "X": ca.Function(pre + "X", [x, t, p, nu], [x_full], fx, ["X"]),
+        "f": ca.Function(pre + "f", [x, t, p, nu], [xdot], fx, ["xdot"]),
+        "jac_X_x": ca.Function(pre + "jac_X_x", [x, t, p, nu], [ca.jacobian(x_full, x)], fx,
+                               ["dX_dx"]),
+        "jac_f_x": ca.Function(pre + "jac_f_x", [x, t, p, nu], [ca.cse(ca.jacobian(xdot, x))],
+                               fx, ["df_dx"]),
+        "inertia": ca.Function(pre + "inertia", [x, p], [inertia], ["x", "p"], ["J"]),
+        "momentum": ca.Function(pre + "momentum", [x, p], [ca.vertcat(*part("K"))], ["x", "p"],
+                                ["K"]),
+        "jacobi": ca.Function(pre + "jacobi", [x, t, p], [part("h")[0]], ["x", "t", "p"], ["h"]),
+        "tips": ca.Function(pre + "tips", [x, p], [tips, defl], ["x", "p"],
+                            ["tip_position", "tip_deflection"]),
+        "dcm": ca.Function(pre + "dcm", [x], [ell_m], ["x"], ["ell"]),
+    }
+    return FormFunctions(form, names, funcs)

@@ -1,0 +1,162 @@
+"""``lzeebe derive``: write generated/ (functions, C source, manifest, audit) and check it.
+
+Layout, per model description (``generated/booms3/``, ``generated/booms4/``)::
+
+    manifest.json           model, state and parameter order, versions, hashes
+    <form>_<fn>.casadi      CasADi's serialized functions (the fallback the runtime loads)
+    lzeebe_<model>.c        CasADi's C code for every function (+ the Jacobian of f for CVODES)
+    derivation.md           the audit (generated/derivation.md for the report's three booms)
+"""
+
+from __future__ import annotations
+
+import filecmp
+import shutil
+import tempfile
+from pathlib import Path
+
+import casadi as ca
+import sympy as sp
+
+from lzeebe.manifest import GENERATED_DIR, MANIFEST_NAME, derivation_hash, dumps, sha256_file
+
+from .audit import audit_steps, render_markdown
+from .codegen import FUNCTION_DOCS, build_functions
+from .derive import derive
+from .model import ATTITUDE_FORMS, ModelDescription, parameter_doc
+
+MODELS = (ModelDescription(n_booms=3), ModelDescription(n_booms=4))
+
+STANDING_FINDINGS = [
+    "Eq. (38), K_x: the scan's boom-3 terms −q6 q̇5 − (√3 b3 − q5) q̇6 are not what Eq. (28) "
+    "integrates to; the derivation reaches the sheet's +q6 q̇5 − (√3 b3 + q5) q̇6, which also "
+    "follows from the three-fold symmetry (step '(38) scan' shows the difference).",
+    "Eq. (27): the scan shows a minus sign before the boom-3 integral of J_xy; integrating the "
+    "mass distribution gives the closed form (37) without it (step '(27)→(37)' matches (37)).",
+    "Eq. (48) is reached exactly as N_G = [ℓ̃_a]∂V_G/∂ℓ_a with the report's sign of the products "
+    "of inertia (J_xy = ∫xy dm enters [J] as −J_xy).",
+    "For this {K} the term [dK*/dt]{q̇} of Eq. (52) vanishes identically (step '(52)').",
+]
+
+
+def audit_markdown(model: ModelDescription, d=None) -> str:
+    d = d or derive(model)
+    steps = audit_steps(d)
+    findings = list(STANDING_FINDINGS) if model.n_booms == 3 else []
+    findings += [f"{st.eq} {st.title}: {st.outcome}" for st in steps
+                 if st.outcome.startswith("differs") and not st.eq.endswith("scan")]
+    return render_markdown(model, steps, findings)
+
+
+def audit_path(root: Path, model: ModelDescription) -> Path:
+    return root / "derivation.md" if model.n_booms == 3 else root / model.name / "derivation.md"
+
+
+def write_model(root: Path, model: ModelDescription, with_audit: bool = True) -> list[Path]:
+    """Derive one model and write its folder under ``root``; returns the files written."""
+    d = derive(model)
+    folder = root / model.name
+    folder.mkdir(parents=True, exist_ok=True)
+    c_name = f"lzeebe_{model.name}"
+    cg = ca.CodeGenerator(c_name + ".c", {"with_header": False, "verbose": False})
+    forms = {}
+    written = []
+    for form in ATTITUDE_FORMS:
+        ff = build_functions(d, form)
+        entries = {}
+        for key, fn in ff.functions.items():
+            fname = f"{form}_{key}.casadi"
+            fn.save(str(folder / fname))
+            written.append(folder / fname)
+            cg.add(fn)
+            entries[key] = {
+                "name": fn.name(),
+                "file": fname,
+                "inputs": fn.name_in(),
+                "outputs": fn.name_out(),
+                "doc": FUNCTION_DOCS[key],
+                "instructions": int(fn.n_instructions()),
+            }
+        cg.add(ff.functions["f"].jacobian())  # jac_<model>_<form>_f, which CasADi's external finds
+        forms[form] = {"states": ff.states, "functions": entries}
+    cg.generate(str(folder) + "/")
+    written.append(folder / (c_name + ".c"))
+    params = [
+        {"name": sym.name, "unit": parameter_doc(sym.name)[0], "meaning": parameter_doc(sym.name)[1]}
+        for sym in d.symbols.parameters
+    ]
+    manifest = {
+        "generator": "lzeebe derive",
+        "model": model.as_dict(),
+        "name": model.name,
+        "versions": {"casadi": ca.__version__, "sympy": sp.__version__},
+        "derivation_hash": derivation_hash(model.as_dict()),
+        "inputs": {
+            "x": "state, in the order of forms.<form>.states (SI: m·kg^½, m·kg^½/s, rad/s, rad)",
+            "t": "time since the scenario's epoch, s",
+            "p": "parameters, in the order of 'parameters' (SI units as listed)",
+            "nu": "sunlit fraction ν ∈ [0, 1] multiplying the radiation forces",
+        },
+        "parameters": params,
+        "forms": forms,
+        "c_source": c_name + ".c",
+        "files": {p.name: sha256_file(p) for p in sorted(written)},
+    }
+    (folder / MANIFEST_NAME).write_text(dumps(manifest))
+    written.append(folder / MANIFEST_NAME)
+    if with_audit:
+        path = audit_path(root, model)
+        path.write_text(audit_markdown(model, d))
+        written.append(path)
+    return written
+
+
+def write_all(root: Path = GENERATED_DIR, models=MODELS) -> list[Path]:
+    root.mkdir(parents=True, exist_ok=True)
+    out = []
+    for model in models:
+        out += write_model(root, model)
+    return out
+
+
+def write_reports(root: Path = GENERATED_DIR, models=MODELS) -> list[Path]:
+    out = []
+    for model in models:
+        path = audit_path(root, model)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(audit_markdown(model))
+        out.append(path)
+    return out
+
+
+def check(root: Path = GENERATED_DIR, models=MODELS) -> list[str]:
+    """Regenerate in a temporary folder; list every file of ``root`` that differs or is missing."""
+    problems = []
+    with tempfile.TemporaryDirectory() as tmp:
+        fresh = Path(tmp)
+        write_all(fresh, models)
+        for new in sorted(fresh.rglob("*")):
+            if new.is_dir():
+                continue
+            rel = new.relative_to(fresh)
+            old = root / rel
+            if not old.exists():
+                problems.append(f"generated/{rel}: missing (a fresh derivation writes it)")
+            elif not filecmp.cmp(old, new, shallow=False):
+                problems.append(f"generated/{rel}: differs from a fresh derivation")
+        for old in sorted(root.rglob("*")):
+            if old.is_file() and not (fresh / old.relative_to(root)).exists():
+                problems.append(f"generated/{old.relative_to(root)}: not written by the derivation")
+    return problems
+
+
+def regenerate(root: Path = GENERATED_DIR, models=MODELS) -> list[Path]:
+    """Write into a fresh folder, then swap it in, so a failed derivation leaves root intact."""
+    parent = root.parent
+    with tempfile.TemporaryDirectory(dir=parent) as tmp:
+        staged = Path(tmp) / "generated"
+        write_all(staged, models)
+        if root.exists():
+            shutil.rmtree(root)
+        shutil.move(str(staged), str(root))
+    return sorted(p for p in root.rglob("*") if p.is_file())

@@ -1,0 +1,2 @@
+from lzeebe.cli import main
+main()
