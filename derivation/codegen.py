@@ -26,6 +26,7 @@ FUNCTION_DOCS = {
     "f": "ẋ = [A]⁻¹{X} (Eq. 62) by the Schur complement on [J] − [K*][K*]ᵀ",
     "jac_X_x": "∂{X}/∂x",
     "jac_f_x": "∂f/∂x",
+    "jac_f_tnu": "(∂f/∂t, ∂f/∂ν)",
     "inertia": "[J](x, p), kg m² (Eq. 37)",
     "momentum": "{K}(x, p), kg m²/s (Eq. 38)",
     "jacobi": "Jacobi integral h(x, t, p), J (equations.md §9; conserved only without "
@@ -34,6 +35,11 @@ FUNCTION_DOCS = {
     "(2 × n_booms, m)",
     "dcm": "[ℓ](x): body components of the orbital axes a, b, c as columns",
 }
+
+
+# Which compiled library each function goes into: what a simulation needs, and the rest.
+CORE = ("f", "jac_f_x", "jac_f_tnu", "inertia", "momentum", "jacobi", "tips", "dcm")
+EXTRA = ("A", "X", "jac_X_x")
 
 
 class Translator:
@@ -209,6 +215,9 @@ def build_functions(d, form: str) -> FormFunctions:
                                ["dX_dx"]),
         "jac_f_x": ca.Function(pre + "jac_f_x", [x, t, p, nu], [ca.cse(ca.jacobian(xdot, x))],
                                fx, ["df_dx"]),
+        "jac_f_tnu": ca.Function(pre + "jac_f_tnu", [x, t, p, nu],
+                                 [ca.jacobian(xdot, t), ca.jacobian(xdot, nu)], fx,
+                                 ["df_dt", "df_dnu"]),
         "inertia": ca.Function(pre + "inertia", [x, p], [inertia], ["x", "p"], ["J"]),
         "momentum": ca.Function(pre + "momentum", [x, p], [ca.vertcat(*part("K"))], ["x", "p"],
                                 ["K"]),

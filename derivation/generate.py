@@ -4,7 +4,8 @@ Layout, per model description (``generated/booms3/``, ``generated/booms4/``)::
 
     manifest.json           model, state and parameter order, versions, hashes
     <form>_<fn>.casadi      CasADi's serialized functions (the fallback the runtime loads)
-    lzeebe_<model>.c        CasADi's C code for every function (+ the Jacobian of f for CVODES)
+    lzeebe_<model>_core.c   CasADi's C code of what a simulation calls (f, ∂f/∂x, h, tips, …)
+    lzeebe_<model>_extra.c  CasADi's C code of [A], {X}, ∂{X}/∂x
     derivation.md           the audit (generated/derivation.md for the report's three booms)
 """
 
@@ -21,7 +22,7 @@ import sympy as sp
 from lzeebe.manifest import GENERATED_DIR, MANIFEST_NAME, derivation_hash, dumps, sha256_file
 
 from .audit import audit_steps, render_markdown
-from .codegen import FUNCTION_DOCS, build_functions
+from .codegen import CORE, FUNCTION_DOCS, build_functions
 from .derive import derive
 from .model import ATTITUDE_FORMS, ModelDescription, parameter_doc
 
@@ -57,8 +58,8 @@ def write_model(root: Path, model: ModelDescription, with_audit: bool = True) ->
     d = derive(model)
     folder = root / model.name
     folder.mkdir(parents=True, exist_ok=True)
-    c_name = f"lzeebe_{model.name}"
-    cg = ca.CodeGenerator(c_name + ".c", {"with_header": False, "verbose": False})
+    libs = {lib: ca.CodeGenerator(f"lzeebe_{model.name}_{lib}.c", {"with_header": False})
+            for lib in ("core", "extra")}
     forms = {}
     written = []
     for form in ATTITUDE_FORMS:
@@ -68,7 +69,8 @@ def write_model(root: Path, model: ModelDescription, with_audit: bool = True) ->
             fname = f"{form}_{key}.casadi"
             fn.save(str(folder / fname))
             written.append(folder / fname)
-            cg.add(fn)
+            lib = "core" if key in CORE else "extra"
+            libs[lib].add(fn)
             entries[key] = {
                 "name": fn.name(),
                 "file": fname,
@@ -76,11 +78,12 @@ def write_model(root: Path, model: ModelDescription, with_audit: bool = True) ->
                 "outputs": fn.name_out(),
                 "doc": FUNCTION_DOCS[key],
                 "instructions": int(fn.n_instructions()),
+                "library": lib,
             }
-        cg.add(ff.functions["f"].jacobian())  # jac_<model>_<form>_f, which CasADi's external finds
         forms[form] = {"states": ff.states, "functions": entries}
-    cg.generate(str(folder) + "/")
-    written.append(folder / (c_name + ".c"))
+    for lib, cg in libs.items():
+        cg.generate(str(folder) + "/")
+        written.append(folder / f"lzeebe_{model.name}_{lib}.c")
     params = [
         {"name": sym.name, "unit": parameter_doc(sym.name)[0], "meaning": parameter_doc(sym.name)[1]}
         for sym in d.symbols.parameters
@@ -99,7 +102,7 @@ def write_model(root: Path, model: ModelDescription, with_audit: bool = True) ->
         },
         "parameters": params,
         "forms": forms,
-        "c_source": c_name + ".c",
+        "c_sources": {lib: f"lzeebe_{model.name}_{lib}.c" for lib in libs},
         "files": {p.name: sha256_file(p) for p in sorted(written)},
     }
     (folder / MANIFEST_NAME).write_text(dumps(manifest))
