@@ -68,40 +68,71 @@ def audit_steps(d) -> list[AuditStep]:
         outcome = "derived" if closed is None else compare(derived, closed, subs)
         out.append(AuditStep(eq, title, derived, outcome, note))
 
-    add("(10)", "[ℓ] from θ2 about y, −θ1 about x, θ3 about z", d["ell_euler"],
-        report_forms.dcm_10(s.theta))
+    add(
+        "(10)",
+        "[ℓ] from θ2 about y, −θ1 about x, θ3 about z",
+        d["ell_euler"],
+        report_forms.dcm_10(s.theta),
+    )
     add("(12)", "[L] = [ℓ][R(ψ)][R(i)][R(λ_N)][R(α)]: body from inertial", d["L"])
     add("(32)", "{ℓ_a}: first column of [ℓ]", d["ell_a"], report_forms.dcm_10(s.theta)[:, 0])
     add("(56)", "{ℓ_c}: third column of [ℓ]", d["ell_c"], report_forms.dcm_10(s.theta)[:, 2])
-    add("(55)", "[Θ] from vee(−∂[ℓ]/∂θ_j [ℓ]ᵀ)", d["Theta"],
-        report_forms.theta_matrix_55(s.theta))
-    add("(55)", "det[Θ] = −cos θ1 (singular at θ1 = ±90°)", sp.simplify(d["Theta"].det()),
-        -sp.cos(s.theta[0]))
-    w_54 = d["Theta"] * sp.Matrix(sp.symbols("thetadot1:4", real=True)) + s.glob(
-        "Omega") * d["ell_c"]
+    add("(55)", "[Θ] from vee(−∂[ℓ]/∂θ_j [ℓ]ᵀ)", d["Theta"], report_forms.theta_matrix_55(s.theta))
+    add(
+        "(55)",
+        "det[Θ] = −cos θ1 (singular at θ1 = ±90°)",
+        sp.simplify(d["Theta"].det()),
+        -sp.cos(s.theta[0]),
+    )
+    w_54 = (
+        d["Theta"] * sp.Matrix(sp.symbols("thetadot1:4", real=True)) + s.glob("Omega") * d["ell_c"]
+    )
     add("(54)", "{ω} = [Θ]{θ̇} + Ω{ℓ_c}", w_54)
     if three:
         b2 = s.booms[1]
         r3 = sp.sqrt(3)
         u2 = sp.Matrix([-r3 / 2 * b2.qv, -b2.qv / 2, b2.qw]) * PHI
-        add("(22)–(23)", "u_2 for β_2 = 120°: −(√3/2)v_2 i − ½v_2 j + w_2 k",
-            boom_position(b2) - X * sp.Matrix([sp.cos(b2.beta), sp.sin(b2.beta), 0]), u2, beta)
+        add(
+            "(22)–(23)",
+            "u_2 for β_2 = 120°: −(√3/2)v_2 i − ½v_2 j + w_2 k",
+            boom_position(b2) - X * sp.Matrix([sp.cos(b2.beta), sp.sin(b2.beta), 0]),
+            u2,
+            beta,
+        )
     add("(72)", "tip positions r_i(ℓ_i) + u_i(ℓ_i)", sp.Matrix.hstack(*d["tips"]))
-    add("(27)→(37)", "[J]: ∫((R·R)1 − RRᵀ)dm with the modal integrals (34)–(36)", d["J"],
-        report_forms.inertia_37(s) if three else None, beta)
-    add("(28)→(38)", "{K} = Σ∫(r_i + u_i) × u̇_i dm_i", d["K"],
-        report_forms.momentum_38(s) if three else None, beta)
+    add(
+        "(27)→(37)",
+        "[J]: ∫((R·R)1 − RRᵀ)dm with the modal integrals (34)–(36)",
+        d["J"],
+        report_forms.inertia_37(s) if three else None,
+        beta,
+    )
+    add(
+        "(28)→(38)",
+        "{K} = Σ∫(r_i + u_i) × u̇_i dm_i",
+        d["K"],
+        report_forms.momentum_38(s) if three else None,
+        beta,
+    )
     if three:
         diff = difference(d["K"], report_forms.momentum_38_as_scanned(s), beta)
-        out.append(AuditStep(
-            "(38) scan", "{K} against the scan's boom-3 terms of K_x", d["K"][0],
-            f"differs: derived − scan = ${sp.latex(diff[0])}$",
-            "The scan's −q6 q̇5 − (√3 b3 − q5) q̇6 is not what Eq. (28) integrates to; the "
-            "derivation agrees with the sheet's corrected signs (and with three-fold symmetry).",
-        ))
+        out.append(
+            AuditStep(
+                "(38) scan",
+                "{K} against the scan's boom-3 terms of K_x",
+                d["K"][0],
+                f"differs: derived − scan = ${sp.latex(diff[0])}$",
+                "The scan's −q6 q̇5 − (√3 b3 − q5) q̇6 is not what Eq. (28) integrates to; the "
+                "derivation agrees with the sheet's corrected signs (and three-fold symmetry).",
+            )
+        )
     add("(43), (51)", "[K*] = ∂{K}/∂{q̇}", d["Kstar"])
-    add("(15)–(21)", "T = ½ωᵀ[J_hub]ω + ½Σ∫|ω × R + u̇|² dm, against (21)", d["T"],
-        report_forms.kinetic_21(s, d["J"], d["K"]))
+    add(
+        "(15)–(21)",
+        "T = ½ωᵀ[J_hub]ω + ½Σ∫|ω × R + u̇|² dm, against (21)",
+        d["T"],
+        report_forms.kinetic_21(s, d["J"], d["K"]),
+    )
     add("(31)", "V_G = −(Ω²/2)(tr[J] − 3{ℓ_a}ᵀ[J]{ℓ_a})", d["V_G"])
     add("(30), (39)", "V_EL = ½Σ(k_i + a_i G_i)(q_{2i−1}² + q_{2i}²), a_i held fixed", d["V_EL"])
     add("(39)", "a_i, the axial load factor", sp.Matrix(d["a_axial"]))
@@ -111,50 +142,83 @@ def audit_steps(d) -> list[AuditStep]:
     earth_pointing.update({s.dcm[r, c]: int(r == c) for r in range(3) for c in range(3)})
     bm = s.booms[0]
     a1 = energy.axial_load_factor(s, bm).xreplace(earth_pointing)
-    add("(39) check", "a = 3Ω² for a boom along the local vertical", a1.subs(bm.beta, 0),
-        3 * om**2)
+    add("(39) check", "a = 3Ω² for a boom along the local vertical", a1.subs(bm.beta, 0), 3 * om**2)
     add("(39) check", "a = 0 for a boom along the velocity", a1.subs(bm.beta, sp.pi / 2), 0)
     # Body x along the orbit normal c: ω = Ω x, and x ⊥ a (l11 = 0).
     along_c = {s.omega[0]: om, s.omega[1]: 0, s.omega[2]: 0, s.dcm[0, 0]: 0}
     a_c = energy.axial_load_factor(s, bm).xreplace(along_c).subs(bm.beta, 0)
-    add("(39) check", "a = −Ω² for a boom along the orbit normal", a_c, -om**2)
+    add("(39) check", "a = −Ω² for a boom along the orbit normal", a_c, -(om**2))
     add("(80)–(84)", "Rayleigh's function F = ½ΣC_i(q̇_{2i−1}² + q̇_{2i}²)", d["F"])
-    add("(84), (88)", "Q_D = −∂F/∂q̇", d["Q_D"],
-        report_forms.damping_84(s) if m.damping else None)
+    add("(84), (88)", "Q_D = −∂F/∂q̇", d["Q_D"], report_forms.damping_84(s) if m.damping else None)
     if m.radiation:
         r, crd = sp.Symbol("r", positive=True), sp.Symbol("c_rd", real=True)
-        add("(68)", "|F| over the lit hemisphere of a sphere", d["F_mag"],
-            report_forms.force_magnitude_68(s.glob("I_c"), r, crd))
+        add(
+            "(68)",
+            "magnitude of F over the lit hemisphere of a sphere",
+            d["F_mag"],
+            report_forms.force_magnitude_68(s.glob("I_c"), r, crd),
+        )
         add("(71)", "{s_b} = [L]ŝ, the Sun → Earth line in body axes", d["sun_body"])
         add("(73)", "δW = Σ F_i·(δφ × R_i + δu_i(ℓ_i))", d["delta_W"])
         from .forces import balloon_forces
 
         fb = balloon_forces(s)
-        add("(74)", "Q_R = ∂δW/∂δq", d["Q_R"],
-            report_forms.radiation_forces_74(s, fb) if three else None, beta)
-        add("(75)–(76)", "N_R = ∂δW/∂δφ against Σ R_i × F_i", d["N_R"],
-            report_forms.radiation_torque_76(d["tips"], fb))
-    add("(47)–(48)", "N_G = [ℓ̃_a]∂V_G/∂{ℓ_a}, from V_G", d["N_G"],
-        report_forms.gravity_torque_48(s, d["J"]) if m.gravity_gradient else None)
+        add(
+            "(74)",
+            "Q_R = ∂δW/∂δq",
+            d["Q_R"],
+            report_forms.radiation_forces_74(s, fb) if three else None,
+            beta,
+        )
+        add(
+            "(75)–(76)",
+            "N_R = ∂δW/∂δφ against Σ R_i × F_i",
+            d["N_R"],
+            report_forms.radiation_torque_76(d["tips"], fb),
+        )
+    add(
+        "(47)–(48)",
+        "N_G = [ℓ̃_a]∂V_G/∂{ℓ_a}, from V_G",
+        d["N_G"],
+        report_forms.gravity_torque_48(s, d["J"]) if m.gravity_gradient else None,
+    )
     axial = dict(zip(energy.axial_load_symbols(s), d["a_axial"], strict=True))
     q_closed = report_forms.generalized_force_44(
         s, d["J"], d["K"], d["V_G"] + d["V_EL"], d["Q_R"] + d["Q_D"], d["Kstar"]
     ).xreplace(axial)
-    add("(40)–(44)", "Q*: Lagrange's equations for q, the terms free of accelerations",
-        d["Q_star"], q_closed)
-    kdot = sum((d["Kstar"].diff(qk) * pk for qk, pk in zip(s.q, s.p, strict=True)),
-               sp.zeros(*d["Kstar"].shape))
+    add(
+        "(40)–(44)",
+        "Q*: Lagrange's equations for q, the terms free of accelerations",
+        d["Q_star"],
+        q_closed,
+    )
+    kdot = sum(
+        (d["Kstar"].diff(qk) * pk for qk, pk in zip(s.q, s.p, strict=True)),
+        sp.zeros(*d["Kstar"].shape),
+    )
     add("(52)", "[dK*/dt]{q̇} vanishes identically", kdot * sp.Matrix(s.p), sp.zeros(3, 1))
-    add("(46)→(52)–(53)", "N*: quasi-coordinate equations, the terms free of accelerations",
-        d["N_star"], report_forms.moment_52(s, d["J"], d["K"], d["N_G"] + d["N_R"]))
-    add("(59)", "[A] dynamic block: [[1, K*ᵀ], [K*, J]]", d["A_dyn"],
-        report_forms.block_A_59(s, d["J"], d["Kstar"]))
+    add(
+        "(46)→(52)–(53)",
+        "N*: quasi-coordinate equations, the terms free of accelerations",
+        d["N_star"],
+        report_forms.moment_52(s, d["J"], d["K"], d["N_G"] + d["N_R"]),
+    )
+    add(
+        "(59)",
+        "[A] dynamic block: [[1, K*ᵀ], [K*, J]]",
+        d["A_dyn"],
+        report_forms.block_A_59(s, d["J"], d["Kstar"]),
+    )
     add("(57)", "{θ̇} = [Θ]⁻¹({ω} − Ω{ℓ_c})", d["theta_rates"])
     add("(59)–(61)", "[A] (Euler form, 18 × 18)", d["A"])
     add("(60)–(61)", "{X} (Euler form)", d["X"])
     v_cons = d["V_G"] + energy.elastic_potential(s, axial=False)
-    add("§9", "Jacobi integral h = T2 − T0 + V from splitting T in the relative rates", d["h"],
-        report_forms.jacobi_section9(s, d["J"], d["K"], v_cons))
+    add(
+        "§9",
+        "Jacobi integral h = T2 − T0 + V from splitting T in the relative rates",
+        d["h"],
+        report_forms.jacobi_section9(s, d["J"], d["K"], v_cons),
+    )
     return out
 
 
@@ -177,8 +241,7 @@ def render_markdown(model, steps: list[AuditStep], findings: list[str]) -> str:
         "(the difference simplifies to zero), **differs** (the difference is shown), or "
         "**derived** (the sheet gives no separate closed form).",
         "",
-        "Effects derived: " + ", ".join(
-            k for k, v in model.as_dict().items() if v is True) + ".",
+        "Effects derived: " + ", ".join(k for k, v in model.as_dict().items() if v is True) + ".",
         "",
         "Symbols: q_k modal coordinates (q_{2i−1} in the plane, q_{2i} out of it), p_k = q̇_k, "
         "w_x, w_y, w_z = ω, l_{rc} the direction cosines [ℓ] (so {ℓ_a} = (l11, l21, l31), "
@@ -203,8 +266,11 @@ def render_markdown(model, steps: list[AuditStep], findings: list[str]) -> str:
             lines += ["$$", tex, "$$", ""]
         else:
             n_ops = sp.count_ops(st.derived)
-            lines += [f"(expression of {n_ops} operations; print it with "
-                      f"`lzeebe.derivation.derive(...)` — too long to render)", ""]
+            lines += [
+                f"(expression of {n_ops} operations; print it with "
+                f"`lzeebe.derivation.derive(...)` — too long to render)",
+                "",
+            ]
         lines += [f"Outcome: {st.outcome}", ""]
         if st.note:
             lines += [st.note, ""]

@@ -68,7 +68,10 @@ def integrate_over_booms(fn, booms):
     total = None
     for bm in booms:
         val = fn(bm)
-        val = val.applyfunc(lambda e, bm=bm: integrate_over_boom(e, bm)) if isinstance(
-            val, sp.MatrixBase) else integrate_over_boom(val, bm)
+        val = (
+            val.applyfunc(lambda e, bm=bm: integrate_over_boom(e, bm))
+            if isinstance(val, sp.MatrixBase)
+            else integrate_over_boom(val, bm)
+        )
         total = val if total is None else total + val
     return total

@@ -105,7 +105,7 @@ class Translator:
 
 def _matrix(values, shape):
     rows, cols = shape
-    return ca.vertcat(*[ca.horzcat(*values[r * cols:(r + 1) * cols]) for r in range(rows)])
+    return ca.vertcat(*[ca.horzcat(*values[r * cols : (r + 1) * cols]) for r in range(rows)])
 
 
 @dataclass
@@ -119,8 +119,12 @@ def state_names(model, form: str) -> list[str]:
     """The state order of Eq. (58), with the attitude block of the form."""
     n = model.n_q
     att = ["theta1", "theta2", "theta3"] if form == "euler" else ["e0", "e1", "e2", "e3"]
-    return ([f"p{k}" for k in range(1, n + 1)] + ["wx", "wy", "wz"]
-            + [f"q{k}" for k in range(1, n + 1)] + att)
+    return (
+        [f"p{k}" for k in range(1, n + 1)]
+        + ["wx", "wy", "wz"]
+        + [f"q{k}" for k in range(1, n + 1)]
+        + att
+    )
 
 
 def build_functions(d, form: str) -> FormFunctions:
@@ -139,7 +143,7 @@ def build_functions(d, form: str) -> FormFunctions:
     env.update({sym: x[n + j] for j, sym in enumerate(s.omega)})
     env.update({sym: x[n + 3 + k] for k, sym in enumerate(s.q)})
     env.update({s.t: t, s.nu: nu})
-    att = x[2 * n + 3:]
+    att = x[2 * n + 3 :]
     if form == "euler":
         att_syms = s.theta
         ell_expr = d["ell_euler"]
@@ -211,19 +215,27 @@ def build_functions(d, form: str) -> FormFunctions:
         "A": ca.Function(pre + "A", [x, t, p], [a_full], ["x", "t", "p"], ["A"]),
         "X": ca.Function(pre + "X", [x, t, p, nu], [x_full], fx, ["X"]),
         "f": ca.Function(pre + "f", [x, t, p, nu], [xdot], fx, ["xdot"]),
-        "jac_X_x": ca.Function(pre + "jac_X_x", [x, t, p, nu], [ca.jacobian(x_full, x)], fx,
-                               ["dX_dx"]),
-        "jac_f_x": ca.Function(pre + "jac_f_x", [x, t, p, nu], [ca.cse(ca.jacobian(xdot, x))],
-                               fx, ["df_dx"]),
-        "jac_f_tnu": ca.Function(pre + "jac_f_tnu", [x, t, p, nu],
-                                 [ca.jacobian(xdot, t), ca.jacobian(xdot, nu)], fx,
-                                 ["df_dt", "df_dnu"]),
+        "jac_X_x": ca.Function(
+            pre + "jac_X_x", [x, t, p, nu], [ca.jacobian(x_full, x)], fx, ["dX_dx"]
+        ),
+        "jac_f_x": ca.Function(
+            pre + "jac_f_x", [x, t, p, nu], [ca.cse(ca.jacobian(xdot, x))], fx, ["df_dx"]
+        ),
+        "jac_f_tnu": ca.Function(
+            pre + "jac_f_tnu",
+            [x, t, p, nu],
+            [ca.jacobian(xdot, t), ca.jacobian(xdot, nu)],
+            fx,
+            ["df_dt", "df_dnu"],
+        ),
         "inertia": ca.Function(pre + "inertia", [x, p], [inertia], ["x", "p"], ["J"]),
-        "momentum": ca.Function(pre + "momentum", [x, p], [ca.vertcat(*part("K"))], ["x", "p"],
-                                ["K"]),
+        "momentum": ca.Function(
+            pre + "momentum", [x, p], [ca.vertcat(*part("K"))], ["x", "p"], ["K"]
+        ),
         "jacobi": ca.Function(pre + "jacobi", [x, t, p], [part("h")[0]], ["x", "t", "p"], ["h"]),
-        "tips": ca.Function(pre + "tips", [x, p], [tips, defl], ["x", "p"],
-                            ["tip_position", "tip_deflection"]),
+        "tips": ca.Function(
+            pre + "tips", [x, p], [tips, defl], ["x", "p"], ["tip_position", "tip_deflection"]
+        ),
         "dcm": ca.Function(pre + "dcm", [x], [ell_m], ["x"], ["ell"]),
     }
     return FormFunctions(form, names, funcs)

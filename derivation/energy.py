@@ -21,7 +21,7 @@ from .frames import local_vertical
 def hub_inertia(s) -> sp.Matrix:
     """Hub inertia about C with the report's products J_xyo = ∫xy dm, Eq. (37)::
 
-        [[Jxxo, −Jxyo, −Jxzo], [−Jxyo, Jyyo, −Jyzo], [−Jxzo, −Jyzo, Jzzo]]
+    [[Jxxo, −Jxyo, −Jxzo], [−Jxyo, Jyyo, −Jyzo], [−Jxzo, −Jyzo, Jzzo]]
     """
     h = s.hub
     return sp.Matrix(
@@ -36,8 +36,9 @@ def hub_inertia(s) -> sp.Matrix:
 def inertia_matrix(s) -> sp.Matrix:
     """[J] of the deformed spacecraft about C, Eq. (27) → (37)::
 
-        [J] = [J_hub] + Σ_i ∫ ((R·R)[1] − R Rᵀ) dm_i,   R = r_i + u_i
+    [J] = [J_hub] + Σ_i ∫ ((R·R)[1] − R Rᵀ) dm_i,   R = r_i + u_i
     """
+
     def integrand(bm):
         r = boom_position(bm)
         return (r.T * r)[0] * sp.eye(3) - r * r.T

@@ -41,9 +41,9 @@ def sun_line_body(s) -> sp.Matrix:
     g = s.glob
     psi = g("psi0") + g("Omega") * s.t
     lam_e = g("lambda_E0") + g("n_E") * s.t
-    s_orbital = orbital_from_inertial(psi, g("incl"), g("lambda_N"), g("alpha")) * sun_line_inertial(
-        lam_e
-    )
+    s_orbital = orbital_from_inertial(
+        psi, g("incl"), g("lambda_N"), g("alpha")
+    ) * sun_line_inertial(lam_e)
     return s.dcm * s_orbital
 
 
@@ -53,9 +53,7 @@ def balloon_forces(s) -> list[sp.Matrix]:
     {s_b} stays the symbols ``s_b*`` (defined by :func:`sun_line_body`), computed once.
     """
     sb = sp.Matrix(s.sun)
-    return [
-        s.nu * balloon_force_magnitude(s.glob("I_c"), bm.rb, bm.crd) * sb for bm in s.booms
-    ]
+    return [s.nu * balloon_force_magnitude(s.glob("I_c"), bm.rb, bm.crd) * sb for bm in s.booms]
 
 
 def virtual_symbols(s):

@@ -26,7 +26,7 @@ def rotation_inclination(incl) -> sp.Matrix:
 
 
 def rotation_latitude(psi) -> sp.Matrix:
-    """[R(ψ)], Eq. (8): orbital axes abc from the orbit-plane axes, ψ = ψ0 + Ω t about the normal."""
+    """[R(ψ)], Eq. (8): orbital axes abc from the orbit-plane axes; ψ = ψ0 + Ω t."""
     return _about_z(psi)
 
 

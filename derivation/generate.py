@@ -44,8 +44,11 @@ def audit_markdown(model: ModelDescription, d=None) -> str:
     d = d or derive(model)
     steps = audit_steps(d)
     findings = list(STANDING_FINDINGS) if model.n_booms == 3 else []
-    findings += [f"{st.eq} {st.title}: {st.outcome}" for st in steps
-                 if st.outcome.startswith("differs") and not st.eq.endswith("scan")]
+    findings += [
+        f"{st.eq} {st.title}: {st.outcome}"
+        for st in steps
+        if st.outcome.startswith("differs") and not st.eq.endswith("scan")
+    ]
     return render_markdown(model, steps, findings)
 
 
@@ -58,8 +61,10 @@ def write_model(root: Path, model: ModelDescription, with_audit: bool = True) ->
     d = derive(model)
     folder = root / model.name
     folder.mkdir(parents=True, exist_ok=True)
-    libs = {lib: ca.CodeGenerator(f"lzeebe_{model.name}_{lib}.c", {"with_header": False})
-            for lib in ("core", "extra")}
+    libs = {
+        lib: ca.CodeGenerator(f"lzeebe_{model.name}_{lib}.c", {"with_header": False})
+        for lib in ("core", "extra")
+    }
     forms = {}
     written = []
     for form in ATTITUDE_FORMS:
@@ -85,7 +90,11 @@ def write_model(root: Path, model: ModelDescription, with_audit: bool = True) ->
         cg.generate(str(folder) + "/")
         written.append(folder / f"lzeebe_{model.name}_{lib}.c")
     params = [
-        {"name": sym.name, "unit": parameter_doc(sym.name)[0], "meaning": parameter_doc(sym.name)[1]}
+        {
+            "name": sym.name,
+            "unit": parameter_doc(sym.name)[0],
+            "meaning": parameter_doc(sym.name)[1],
+        }
         for sym in d.symbols.parameters
     ]
     manifest = {

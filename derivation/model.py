@@ -134,10 +134,27 @@ class ModelSymbols:
                     i=i, **s, qv=q[2 * i - 2], qw=q[2 * i - 1], pv=p[2 * i - 2], pw=p[2 * i - 1]
                 )
             )
-        hub = dict(zip(["xx", "yy", "zz", "xy", "xz", "yz"], _syms(
-            ["Jxxo", "Jyyo", "Jzzo", "Jxyo", "Jxzo", "Jyzo"]), strict=True))
-        glob = _syms(["Omega", "n_E", "psi0", "incl", "lambda_N", "alpha", "lambda_E0", "I_c",
-                      "eps_G", "eps_A"])
+        hub = dict(
+            zip(
+                ["xx", "yy", "zz", "xy", "xz", "yz"],
+                _syms(["Jxxo", "Jyyo", "Jzzo", "Jxyo", "Jxzo", "Jyzo"]),
+                strict=True,
+            )
+        )
+        glob = _syms(
+            [
+                "Omega",
+                "n_E",
+                "psi0",
+                "incl",
+                "lambda_N",
+                "alpha",
+                "lambda_E0",
+                "I_c",
+                "eps_G",
+                "eps_A",
+            ]
+        )
         dcm = sp.Matrix(3, 3, _syms([f"l{r}{c}" for r in "123" for c in "123"]))
         return cls(
             q=q,

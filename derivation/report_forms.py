@@ -44,13 +44,36 @@ def inertia_37(s) -> sp.Matrix:
     h = s.hub
     r3 = sp.sqrt(3)
     half, quarter = sp.Rational(1, 2), sp.Rational(1, 4)
-    jxx = (h["xx"] + 3 * quarter * (j2 + j3) - r3 / 2 * (b2 * q3 - b3 * q5)
-           + q1**2 + q2**2 + quarter * q3**2 + q4**2 + quarter * q5**2 + q6**2)
-    jyy = (h["yy"] + j1 + quarter * (j2 + j3) + r3 / 2 * (b2 * q3 - b3 * q5)
-           + q2**2 + 3 * quarter * q3**2 + q4**2 + 3 * quarter * q5**2 + q6**2)
+    jxx = (
+        h["xx"]
+        + 3 * quarter * (j2 + j3)
+        - r3 / 2 * (b2 * q3 - b3 * q5)
+        + q1**2
+        + q2**2
+        + quarter * q3**2
+        + q4**2
+        + quarter * q5**2
+        + q6**2
+    )
+    jyy = (
+        h["yy"]
+        + j1
+        + quarter * (j2 + j3)
+        + r3 / 2 * (b2 * q3 - b3 * q5)
+        + q2**2
+        + 3 * quarter * q3**2
+        + q4**2
+        + 3 * quarter * q5**2
+        + q6**2
+    )
     jzz = h["zz"] + j1 + j2 + j3 + q1**2 + q3**2 + q5**2
-    jxy = (h["xy"] - r3 / 4 * (j2 - j3) + b1 * q1 - half * (b2 * q3 + b3 * q5)
-           + r3 / 4 * (q3**2 - q5**2))
+    jxy = (
+        h["xy"]
+        - r3 / 4 * (j2 - j3)
+        + b1 * q1
+        - half * (b2 * q3 + b3 * q5)
+        + r3 / 4 * (q3**2 - q5**2)
+    )
     jxz = h["xz"] + b1 * q2 - half * (b2 * q4 + b3 * q6) - r3 / 2 * (q3 * q4 - q5 * q6)
     jyz = h["yz"] + r3 / 2 * (b2 * q4 - b3 * q6) + q1 * q2 - half * (q3 * q4 + q5 * q6)
     return sp.Matrix([[jxx, -jxy, -jxz], [-jxy, jyy, -jyz], [-jxz, -jyz, jzz]])
@@ -63,9 +86,11 @@ def momentum_38(s) -> sp.Matrix:
     b1, b2, b3 = (bm.b for bm in s.booms)
     r3 = sp.sqrt(3)
     kx = (q1 * p2 - q2 * p1) + sp.Rational(1, 2) * (
-        q4 * p3 + (r3 * b2 - q3) * p4 + q6 * p5 - (r3 * b3 + q5) * p6)
+        q4 * p3 + (r3 * b2 - q3) * p4 + q6 * p5 - (r3 * b3 + q5) * p6
+    )
     ky = -b1 * p2 + sp.Rational(1, 2) * (
-        -r3 * q4 * p3 + (b2 + r3 * q3) * p4 + r3 * q6 * p5 + (b3 - r3 * q5) * p6)
+        -r3 * q4 * p3 + (b2 + r3 * q3) * p4 + r3 * q6 * p5 + (b3 - r3 * q5) * p6
+    )
     kz = b1 * p1 + b2 * p3 + b3 * p5
     return sp.Matrix([kx, ky, kz])
 
@@ -76,8 +101,11 @@ def momentum_38_as_scanned(s) -> sp.Matrix:
     q5, q6 = s.q[4], s.q[5]
     p5, p6 = s.p[4], s.p[5]
     r3 = sp.sqrt(3)
-    kx = k[0] - sp.Rational(1, 2) * (q6 * p5 - (r3 * s.booms[2].b + q5) * p6) + sp.Rational(
-        1, 2) * (-q6 * p5 - (r3 * s.booms[2].b - q5) * p6)
+    kx = (
+        k[0]
+        - sp.Rational(1, 2) * (q6 * p5 - (r3 * s.booms[2].b + q5) * p6)
+        + sp.Rational(1, 2) * (-q6 * p5 - (r3 * s.booms[2].b - q5) * p6)
+    )
     return sp.Matrix([kx, k[1], k[2]])
 
 
@@ -137,14 +165,17 @@ def force_magnitude_68(flux_over_c, radius, c_diffuse) -> sp.Expr:
 def generalized_force_44(s, inertia, momentum, potential, forces, kstar) -> sp.Matrix:
     """Q*_k = Q_k − ∂V/∂q_k + ½ωᵀ[∂J/∂q_k]ω + ωᵀ{∂K/∂q_k} − ({d[K*]/dt}ᵀω)_k, Eq. (44)."""
     w = sp.Matrix(s.omega)
-    p = sp.Matrix(s.p)
-    kdot = sum((kstar.diff(qk) * pk for qk, pk in zip(s.q, s.p, strict=True)),
-               sp.zeros(*kstar.shape))
+    kdot = sum(
+        (kstar.diff(qk) * pk for qk, pk in zip(s.q, s.p, strict=True)), sp.zeros(*kstar.shape)
+    )
     rows = []
     for k, qk in enumerate(s.q):
         rows.append(
-            forces[k] - sp.diff(potential, qk) + (w.T * inertia.diff(qk) * w)[0] / 2
-            + (w.T * momentum.diff(qk))[0] - (kdot.T * w)[k]
+            forces[k]
+            - sp.diff(potential, qk)
+            + (w.T * inertia.diff(qk) * w)[0] / 2
+            + (w.T * momentum.diff(qk))[0]
+            - (kdot.T * w)[k]
         )
 
     return sp.Matrix(rows)

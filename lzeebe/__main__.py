@@ -1,2 +1,3 @@
 from lzeebe.cli import main
+
 main()

@@ -17,8 +17,10 @@ def _derive(args) -> int:
     if args.check:
         problems = generate.check(GENERATED_DIR)
         if problems:
-            print("lzeebe derive --check: generated/ does not match a fresh derivation:",
-                  file=sys.stderr)
+            print(
+                "lzeebe derive --check: generated/ does not match a fresh derivation:",
+                file=sys.stderr,
+            )
             for p in problems:
                 print(f"  - {p}", file=sys.stderr)
             print("Run `lzeebe derive` (or `make derive`) and commit generated/.", file=sys.stderr)
@@ -50,17 +52,24 @@ def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="lzeebe", description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="command", required=True)
     d = sub.add_parser("derive", help="derive the equations and regenerate generated/")
-    d.add_argument("--check", action="store_true",
-                   help="fail if generated/ differs from a fresh derivation")
-    d.add_argument("--report", action="store_true",
-                   help="write only the audit, generated/derivation.md")
+    d.add_argument(
+        "--check", action="store_true", help="fail if generated/ differs from a fresh derivation"
+    )
+    d.add_argument(
+        "--report", action="store_true", help="write only the audit, generated/derivation.md"
+    )
     d.set_defaults(func=_derive)
     s = sub.add_parser("simulate", help="integrate a scenario")
     s.add_argument("scenario", help="scenario TOML file")
     s.add_argument("--out", help="output folder (default runs/<name>)")
     s.add_argument("--orbits", type=float, help="override run.orbits")
-    s.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE",
-                   help="override a scenario key (repeatable)")
+    s.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="SECTION.KEY=VALUE",
+        help="override a scenario key (repeatable)",
+    )
     s.add_argument("--quiet", action="store_true", help="no progress bar, no chatter")
     s.set_defaults(func=_simulate)
     lin = sub.add_parser("linearize", help="frequencies about the gravity-gradient equilibrium")

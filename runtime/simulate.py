@@ -1,0 +1,343 @@
+"""``lzeebe simulate``: scenario → integration → trajectory.csv, params.json, summary.json, plots.
+
+The shadow switching instants depend on time alone (Eq. 78): they are found before integrating
+and the integration is split there, so no step straddles the switch of the radiation force.
+Whatever was computed is written even when the run stops early (Ctrl-C, integrator failure,
+the Euler form nearing θ1 = ±90°); ``summary.json`` says where and why.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+
+from . import outputs, shadow
+from .model import GeneratedModel, ModelError, load_model, ode_function
+from .params import Resolved, euler_from_dcm, quaternion_from_dcm, resolve
+from .rk4gill import integrate as rk4gill_integrate
+from .scenario import ScenarioError, load_scenario
+
+EULER_LIMIT_RAD = math.radians(85.0)
+CHUNK_ORBITS = 1.0  # longest stretch handed to CVODES in one call (Ctrl-C is seen between calls)
+
+
+@dataclass
+class RunResult:
+    t: np.ndarray
+    x: np.ndarray  # (n, nx)
+    nu: np.ndarray
+    finished: bool
+    stopped_reason: str | None
+    steps: int = 0
+    rhs_evaluations: int = 0
+    integration_wall_s: float = 0.0
+    extra: dict = field(default_factory=dict)
+
+
+def output_times(t_end: float, step: float) -> np.ndarray:
+    n = int(math.floor(t_end / step + 1e-9))
+    t = np.arange(n + 1) * step
+    if t_end - t[-1] > 1e-9 * max(1.0, t_end):
+        t = np.append(t, t_end)
+    return t
+
+
+def run_duration_s(res: Resolved) -> float:
+    run = res.scenario["run"]
+    return run["duration_s"] if "duration_s" in run else run["orbits"] * res.orbital_period_s
+
+
+def initial_state(res: Resolved, model: GeneratedModel, euler: GeneratedModel) -> np.ndarray:
+    """x(0) in the model's state order, from [initial] of the scenario."""
+    ini, n = res.scenario["initial"], 2 * len(res.modes)
+    theta = np.radians(ini["theta_deg"])
+    if "tip_deflection_m" in ini:
+        phis = np.repeat([m.phi_tip for m in res.modes], 2)
+        q = np.asarray(ini["tip_deflection_m"], dtype=float) / phis
+    else:
+        q = np.asarray(ini["q"], dtype=float)
+    p_rate = np.asarray(ini["q_rate"], dtype=float)
+    pvec = res.vector(euler.parameters)
+    xe = np.concatenate([np.zeros(n + 3), q, theta])
+    ell = np.array(euler.call("dcm", xe))
+    if ini["frame"] == "inertial":
+        omega = np.zeros(3)
+    else:
+        # θ̇ = [Θ]⁻¹(ω − Ωℓ_c) (Eq. 57): the block ∂θ̇/∂ω of the generated ∂f/∂x is [Θ]⁻¹.
+        xe[:n] = p_rate
+        jac = np.array(euler.call("jac_f_x", xe, 0.0, pvec, 0.0))
+        theta_inv = jac[2 * n + 3 :, n : n + 3]
+        omega = np.linalg.solve(theta_inv, np.radians(ini["theta_rate_deg_s"]))
+        omega = omega + res.orbital_rate_rad_s * ell[:, 2]
+    att = theta if model.form == "euler" else quaternion_from_dcm(ell)
+    return np.concatenate([p_rate, omega, q, att])
+
+
+def _segments(res: Resolved, t_end: float) -> tuple[list[float], list[tuple[float, float]]]:
+    env = res.scenario["environment"]
+    if env["shadow"] == "cylindrical":
+        intervals = shadow.shadow_intervals(res.geometry, 0.0, t_end)
+        switches = list(shadow.switch_times(res.geometry, 0.0, t_end))
+    else:
+        intervals, switches = [], []
+    chunk = CHUNK_ORBITS * res.orbital_period_s
+    bounds = sorted(set([0.0, t_end, *switches, *np.arange(chunk, t_end, chunk)]))
+    return bounds, intervals
+
+
+def _nu(res: Resolved, intervals, t: float) -> float:
+    if not res.scenario["environment"]["radiation"]:
+        return 0.0
+    return 0.0 if any(a <= t <= b for a, b in intervals) else 1.0
+
+
+def integrate_cvodes(res, model, x0, t_out, bounds, intervals, progress=None) -> RunResult:
+    run = res.scenario["run"]
+    pvec = res.vector(model.parameters)
+    ode = ode_function(model)
+    x = ca.MX.sym("x", model.nx)
+    t = ca.MX.sym("t")
+    pp = ca.MX.sym("pp", len(pvec) + 1)
+    dae = {"x": x, "t": t, "p": pp, "ode": ode(x, t, pp[:-1], pp[-1])}
+    opts = {"abstol": run["atol"], "reltol": run["rtol"], "max_num_steps": 1_000_000}
+    ts, xs, nus = [t_out[0]], [x0], [_nu(res, intervals, t_out[0] + 1e-9)]
+    steps = nfev = 0
+    reason = None
+    wall = 0.0
+    xcur = x0
+    try:
+        for ta, tb in zip(bounds[:-1], bounds[1:], strict=True):
+            grid = [tt for tt in t_out if ta < tt < tb] + [tb]
+            nu = _nu(res, intervals, 0.5 * (ta + tb))
+            w0 = time.perf_counter()
+            integ = ca.integrator("cvodes_run", "cvodes", dae, ta, grid, opts)
+            try:
+                out = integ(x0=xcur, p=np.append(pvec, nu))
+            except RuntimeError as exc:
+                wall += time.perf_counter() - w0
+                reason = f"CVODES failed between t = {ta:.6g} s and {tb:.6g} s: {exc}"
+                break
+            wall += time.perf_counter() - w0
+            st = integ.stats()
+            steps += int(st.get("nsteps", 0))
+            nfev += int(st.get("nfevals", 0))
+            xf = np.array(out["xf"]).T
+            keep = [
+                k for k, tt in enumerate(grid) if np.any(np.isclose(t_out, tt, rtol=0, atol=1e-9))
+            ]
+            if model.form == "euler":
+                bad = np.nonzero(np.abs(xf[:, -3]) > EULER_LIMIT_RAD)[0]
+                if bad.size:
+                    k0 = bad[0]
+                    keep = [k for k in keep if k < k0]
+                    ts += [grid[k] for k in keep]
+                    xs += [xf[k] for k in keep]
+                    nus += [nu] * len(keep)
+                    reason = (
+                        f"|θ1| reached {math.degrees(abs(xf[k0, -3])):.1f}° at "
+                        f"t = {grid[k0]:.6g} s: the Euler form is singular at ±90°; use "
+                        '[run] attitude = "quaternion" for tumbling runs'
+                    )
+                    break
+            ts += [grid[k] for k in keep]
+            xs += [xf[k] for k in keep]
+            nus += [nu] * len(keep)
+            xcur = xf[-1]
+            if not np.all(np.isfinite(xcur)):
+                reason = f"the state became non-finite near t = {tb:.6g} s"
+                break
+            if progress is not None:
+                progress(tb)
+    except KeyboardInterrupt:
+        reason = f"interrupted by the user (Ctrl-C) after t = {ts[-1]:.6g} s"
+    return RunResult(
+        np.array(ts), np.array(xs), np.array(nus), reason is None, reason, steps, nfev, wall
+    )
+
+
+def integrate_rk4gill(res, model, x0, t_out, bounds, intervals, progress=None) -> RunResult:
+    run = res.scenario["run"]
+    pvec = res.vector(model.parameters)
+    f = model["f"]
+    switches = [
+        b for b in bounds[1:-1] if any(abs(b - a) < 1e-6 or abs(b - c) < 1e-6 for a, c in intervals)
+    ]
+
+    def rhs(t, y):
+        return np.array(f(y, t, pvec, _nu(res, intervals, t))).ravel()
+
+    stopped = {"reason": None}
+
+    def should_stop():
+        return stopped["reason"]
+
+    def callback(t, y):
+        if model.form == "euler" and abs(y[-3]) > EULER_LIMIT_RAD:
+            stopped["reason"] = (
+                f"|θ1| reached {math.degrees(abs(y[-3])):.1f}° at t = {t:.6g} s: "
+                "the Euler form is singular at ±90°"
+            )
+        if progress is not None:
+            progress(t)
+
+    w0 = time.perf_counter()
+    out = rk4gill_integrate(
+        rhs,
+        t_out,
+        x0,
+        h0=run["rk4_step_s"],
+        rtol=run["rtol"],
+        atol=run["atol"],
+        breakpoints=switches,
+        callback=callback,
+        should_stop=should_stop,
+    )
+    wall = time.perf_counter() - w0
+    nus = np.array([_nu(res, intervals, tt + 1e-9) for tt in out.t])
+    return RunResult(
+        out.t, out.y, nus, out.finished, out.message, out.steps, out.rhs_evaluations, wall
+    )
+
+
+def trajectory_table(res: Resolved, model: GeneratedModel, run: RunResult, intervals) -> np.ndarray:
+    """One row per output instant, in the columns of :func:`outputs.trajectory_columns`."""
+    n = len(res.modes)
+    nq = 2 * n
+    rows = len(run.t)
+    cols = outputs.trajectory_columns(n)
+    table = np.zeros((rows, len(cols)))
+    if rows == 0:
+        return table
+    pvec = res.vector(model.parameters)
+    xt = run.x.T
+    ell = np.array(model["dcm"].map(rows)(xt)).T.reshape(rows, 3, 3).transpose(0, 2, 1)
+    theta = run.x[:, -3:] if model.form == "euler" else euler_from_dcm(ell)
+    theta = np.unwrap(theta, axis=0)
+    _, defl = model["tips"].map(rows)(xt, pvec)
+    # map() lays the 2 × n blocks side by side: column r·n + i is boom i at instant r.
+    defl = np.array(defl).reshape(2, rows, n).transpose(1, 2, 0).reshape(rows, 2 * n)
+    jac = np.array(model["jacobi"].map(rows)(xt, run.t, pvec)).ravel()
+    geom = res.geometry if res.scenario["environment"]["shadow"] == "cylindrical" else None
+    dark = np.asarray(shadow.in_shadow(geom, run.t), dtype=float) if geom else np.zeros(rows)
+    table[:, 0] = run.t
+    table[:, 1:4] = theta
+    table[:, 4:7] = run.x[:, nq : nq + 3]
+    table[:, 7 : 7 + nq] = run.x[:, nq + 3 : 2 * nq + 3]
+    table[:, 7 + nq : 7 + 2 * nq] = run.x[:, :nq]
+    table[:, 7 + 2 * nq : 7 + 3 * nq] = defl
+    table[:, -2] = dark
+    table[:, -1] = jac
+    del intervals
+    return table
+
+
+def simulate(scenario: dict, out_dir: Path, quiet: bool = False) -> dict:
+    """Run one resolved scenario; write every output; return the summary."""
+    t_start = time.perf_counter()
+    run_cfg = scenario["run"]
+    res = resolve(scenario)
+    n = len(scenario["booms"])
+    model = load_model(n, run_cfg["attitude"])
+    euler = model if model.form == "euler" else load_model(n, "euler", keys=["dcm", "jac_f_x"])
+    x0 = initial_state(res, model, euler)
+    t_end = run_duration_s(res)
+    t_out = output_times(t_end, run_cfg["output_step_s"])
+    bounds, intervals = _segments(res, t_end)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    outputs.atomic_write_json(out_dir / "params.json", {**scenario, "derived": res.derived_json()})
+
+    bar = None
+    if not quiet and sys.stderr.isatty():
+        from tqdm import tqdm
+
+        bar = tqdm(
+            total=round(t_end / res.orbital_period_s, 2),
+            unit="orbit",
+            file=sys.stderr,
+            desc=scenario["name"],
+            bar_format="{l_bar}{bar}| {n:.2f}/{total} orbits",
+        )
+
+    def progress(t):
+        if bar is not None:
+            bar.n = round(t / res.orbital_period_s, 2)
+            bar.refresh()
+
+    integrate = integrate_rk4gill if run_cfg["integrator"] == "rk4-gill" else integrate_cvodes
+    try:
+        run = integrate(res, model, x0, t_out, bounds, intervals, progress)
+    finally:
+        if bar is not None:
+            bar.close()
+
+    w0 = time.perf_counter()
+    columns = outputs.trajectory_columns(n)
+    table = trajectory_table(res, model, run, intervals)
+    outputs.write_trajectory_csv(out_dir / "trajectory.csv", columns, table)
+    csv_wall = time.perf_counter() - w0
+    w0 = time.perf_counter()
+    shown = [(a, b) for a, b in intervals if a <= run.t[-1]] if len(run.t) else []
+    outputs.plot_run(out_dir, scenario["name"], columns, table, res.orbital_period_s, shown)
+    plot_wall = time.perf_counter() - w0
+    tips = table[:, 7 + 4 * n : 7 + 6 * n] if len(table) else np.zeros((0, 1))
+    summary = {
+        "finished": run.finished,
+        "stopped_reason": run.stopped_reason,
+        "t_end_s": float(run.t[-1]) if len(run.t) else 0.0,
+        "t_requested_s": t_end,
+        "orbits_completed": float(run.t[-1] / res.orbital_period_s) if len(run.t) else 0.0,
+        "integration_wall_s": run.integration_wall_s,
+        "csv_wall_s": csv_wall,
+        "plot_wall_s": plot_wall,
+        "total_wall_s": time.perf_counter() - t_start,
+        "steps": run.steps,
+        "rhs_evaluations": run.rhs_evaluations,
+        "max_tip_deflection_m": float(np.max(np.abs(tips))) if tips.size else 0.0,
+        "shadow_entries": sum(
+            1 for a, _ in intervals if 0.0 < a <= (run.t[-1] if len(run.t) else 0)
+        ),
+        "final_theta_rad": table[-1, 1:4].tolist() if len(table) else [],
+        "integrator": run_cfg["integrator"],
+        "attitude": model.form,
+        "backend": model.backend,
+        "jacobi_relative_drift": (
+            float(np.max(np.abs(table[:, -1] - table[0, -1])) / abs(table[0, -1]))
+            if len(table)
+            else 0.0
+        ),
+    }
+    if model.form == "quaternion" and len(run.x):
+        norms = np.linalg.norm(run.x[:, -4:], axis=1)
+        summary["quaternion_norm_drift"] = float(np.max(np.abs(norms - 1.0)))
+    summary["total_wall_s"] = time.perf_counter() - t_start
+    outputs.atomic_write_json(out_dir / "summary.json", summary)
+    return summary
+
+
+def run_command(args) -> int:
+    """The CLI entry: a user's mistake is a message on stderr and exit code 2, no traceback."""
+    overrides = list(args.set)
+    if args.orbits is not None:
+        overrides.append(f"run.orbits={args.orbits}")
+    try:
+        scenario = load_scenario(args.scenario, overrides)
+        out_dir = Path(args.out) if args.out else Path("runs") / scenario["name"]
+        summary = simulate(scenario, out_dir, quiet=args.quiet)
+    except (ScenarioError, ModelError) as exc:
+        print(f"lzeebe simulate: {exc}", file=sys.stderr)
+        return 2
+    if not args.quiet:
+        state = "finished" if summary["finished"] else f"stopped: {summary['stopped_reason']}"
+        print(
+            f"{scenario['name']}: {state}; t = {summary['t_end_s']:.1f} s "
+            f"({summary['orbits_completed']:.2f} orbits), integration "
+            f"{summary['integration_wall_s']:.2f} s, {summary['steps']} steps; "
+            f"max tip deflection {summary['max_tip_deflection_m']:.3g} m; wrote {out_dir}/"
+        )
+    return 0 if summary["finished"] else 1
