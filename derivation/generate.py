@@ -141,8 +141,18 @@ def write_reports(root: Path = GENERATED_DIR, models=MODELS) -> list[Path]:
     return out
 
 
-def check(root: Path = GENERATED_DIR, models=MODELS) -> list[str]:
+def models_in(root: Path = GENERATED_DIR) -> tuple[ModelDescription, ...]:
+    """The committed models (MODELS) and any other boom count generated/ holds."""
+    counts = {m.n_booms for m in MODELS}
+    for folder in Path(root).glob("booms*"):
+        if folder.is_dir() and folder.name[5:].isdigit():
+            counts.add(int(folder.name[5:]))
+    return tuple(ModelDescription(n_booms=n) for n in sorted(counts))
+
+
+def check(root: Path = GENERATED_DIR, models=None) -> list[str]:
     """Regenerate in a temporary folder; list every file of ``root`` that differs or is missing."""
+    models = models_in(root) if models is None else models
     problems = []
     with tempfile.TemporaryDirectory() as tmp:
         fresh = Path(tmp)
@@ -162,13 +172,20 @@ def check(root: Path = GENERATED_DIR, models=MODELS) -> list[str]:
     return problems
 
 
-def regenerate(root: Path = GENERATED_DIR, models=MODELS) -> list[Path]:
-    """Write into a fresh folder, then swap it in, so a failed derivation leaves root intact."""
-    parent = root.parent
-    with tempfile.TemporaryDirectory(dir=parent) as tmp:
-        staged = Path(tmp) / "generated"
+def regenerate(root: Path = GENERATED_DIR, models=None) -> list[Path]:
+    """Write into a staging folder, then swap each model's files in: a failed derivation leaves
+    root as it was."""
+    models = models_in(root) if models is None else models
+    root.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=root.parent) as tmp:
+        staged = Path(tmp)
         write_all(staged, models)
-        if root.exists():
-            shutil.rmtree(root)
-        shutil.move(str(staged), str(root))
-    return sorted(p for p in root.rglob("*") if p.is_file())
+        for model in models:
+            target = root / model.name
+            if target.exists():
+                shutil.rmtree(target)
+            shutil.move(str(staged / model.name), str(target))
+            audit = audit_path(staged, model)
+            if audit.exists():
+                shutil.move(str(audit), str(audit_path(root, model)))
+    return sorted(p for m in models for p in (root / m.name).rglob("*") if p.is_file())

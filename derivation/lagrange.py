@@ -13,8 +13,11 @@ from .frames import euler_rate_matrix, local_vertical, orbit_normal, skew
 
 def time_derivative(expr, s):
     """d/dt of an expression in (q, q̇ = p, ω): ∂/∂q·p + ∂/∂p·ṗ + ∂/∂ω·ω̇ (the chain rule)."""
-    pairs = [*zip(s.q, s.p, strict=True), *zip(s.p, s.dp, strict=True),
-             *zip(s.omega, s.domega, strict=True)]
+    pairs = [
+        *zip(s.q, s.p, strict=True),
+        *zip(s.p, s.dp, strict=True),
+        *zip(s.omega, s.domega, strict=True),
+    ]
     return sum(sp.diff(expr, a) * da for a, da in pairs)
 
 

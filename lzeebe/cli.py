@@ -31,7 +31,15 @@ def _derive(args) -> int:
         for path in generate.write_reports(GENERATED_DIR):
             print(f"wrote {path}")
         return 0
-    files = generate.regenerate(GENERATED_DIR)
+    models = None
+    if args.booms:
+        from lzeebe.derivation.model import ModelDescription
+
+        models = generate.models_in(GENERATED_DIR) + tuple(
+            ModelDescription(n_booms=n) for n in args.booms
+        )
+        models = tuple({m.n_booms: m for m in models}.values())
+    files = generate.regenerate(GENERATED_DIR, models)
     print(f"wrote {len(files)} files under {GENERATED_DIR}")
     return 0
 
@@ -57,6 +65,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     d.add_argument(
         "--report", action="store_true", help="write only the audit, generated/derivation.md"
+    )
+    d.add_argument(
+        "--booms",
+        type=int,
+        nargs="+",
+        metavar="N",
+        help="also generate the model for N booms (generated/boomsN)",
     )
     d.set_defaults(func=_derive)
     s = sub.add_parser("simulate", help="integrate a scenario")

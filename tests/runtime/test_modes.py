@@ -4,8 +4,9 @@ import math
 
 import numpy as np
 import pytest
-from lzeebe.runtime.modes import boom_mode
 from scipy.integrate import quad
+
+from lzeebe.runtime.modes import boom_mode
 
 NOMINAL = dict(length_m=25.0, mass_per_length_kg_m=0.04, EI_N_m2=5.0, tip_mass_kg=1.5)
 ELL, RHO, EI, M = 25.0, 0.04, 5.0, 1.5

@@ -8,6 +8,7 @@ import sys
 
 import numpy as np
 import pytest
+
 from lzeebe.runtime import outputs
 from lzeebe.runtime.outputs import (
     PLOT_FILES,

@@ -2,8 +2,9 @@
 
 import numpy as np
 import pytest
-from lzeebe.runtime.rk4gill import gill_step, integrate
 from scipy.integrate import solve_ivp
+
+from lzeebe.runtime.rk4gill import gill_step, integrate
 
 
 def pendulum(t, y):

@@ -6,6 +6,7 @@ import tomllib
 from pathlib import Path
 
 import pytest
+
 from lzeebe.runtime.scenario import (
     SCHEMA,
     ScenarioError,

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+
 from lzeebe.runtime.shadow import (
     EARTH_SUN_RATE_RAD_S,
     OrbitGeometry,

@@ -1,0 +1,14 @@
+import pytest
+
+from lzeebe.derivation.derive import derive
+from lzeebe.derivation.model import ModelDescription
+
+
+@pytest.fixture(scope="session")
+def d3():
+    return derive(ModelDescription(n_booms=3))
+
+
+@pytest.fixture(scope="session")
+def d4():
+    return derive(ModelDescription(n_booms=4))
