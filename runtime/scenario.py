@@ -131,6 +131,10 @@ SCHEMA: tuple[Key, ...] = (
     Key("run.integrator", "choice", "cvodes", "", "", "integrator",
         choices=("cvodes", "rk4-gill")),
     Key("run.rk4_step_s", "number", 1.0, "s", "> 0", "base step of rk4-gill"),
+    Key("run.cvodes_method", "choice", "adams", "", "",
+        "CVODES multistep method (Newton iteration with the generated Jacobian either way); "
+        "adams takes about half the steps of bdf on these non-stiff runs",
+        choices=("adams", "bdf")),
 )
 # fmt: on
 

@@ -105,7 +105,13 @@ def integrate_cvodes(res, model, x0, t_out, bounds, intervals, progress=None) ->
     t = ca.MX.sym("t")
     pp = ca.MX.sym("pp", len(pvec) + 1)
     dae = {"x": x, "t": t, "p": pp, "ode": ode(x, t, pp[:-1], pp[-1])}
-    opts = {"abstol": run["atol"], "reltol": run["rtol"], "max_num_steps": 1_000_000}
+    opts = {
+        "abstol": run["atol"],
+        "reltol": run["rtol"],
+        "max_num_steps": 1_000_000,
+        "linear_multistep_method": run["cvodes_method"],
+        "newton_scheme": "direct",
+    }
     ts, xs, nus = [t_out[0]], [x0], [_nu(res, intervals, t_out[0] + 1e-9)]
     steps = nfev = 0
     reason = None
