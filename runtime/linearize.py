@@ -1,0 +1,383 @@
+"""``lzeebe linearize``: small motion about the planar gravity-gradient equilibrium.
+
+The equilibrium (equations.md §9) is θ = 0, ω = Ωℓ_c = (0, 0, Ω), p = q̇ = 0 with the booms at
+their static deflection. It is found by a least-squares Newton iteration on the full f(x) = 0 of
+the generated Euler-form model (non-singular at θ = 0), started at the rigid equilibrium (q = 0)
+and using the generated ∂f/∂x; the Jacobian can be singular (pitch is neutral for equal booms),
+hence least squares. The motion is then the eigen-decomposition of that ∂f/∂x.
+
+Evaluated with the radiation force off (ν = 0) at t = 0: radiation is time dependent and
+breaks the equilibrium. Gravity gradient, the axial-force term and structural damping are as the
+scenario sets them; damping makes the eigenvalues complex with a negative real part, reported as
+damping ratios ζ = −Re λ / |λ|.
+
+Mode shapes are given in mass-weighted configuration coordinates, √J_jj·θ_j (θ1 about x, the
+local vertical; θ2 about y, the velocity; θ3 about z, the orbit normal) and q_k (q carries
+m·kg^½, so both are kg^½·m and comparable as shares of kinetic energy); the label says which
+group dominates. The rigid-body reference of §9 uses the undeformed inertia (q = 0); the flexible
+frequencies come from the Jacobian, not from the deformed inertia put into the rigid formulas.
+
+Never imports SymPy or the derivation.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .model import ModelError, load_model
+from .params import resolve
+from .scenario import ScenarioError, load_scenario
+
+__all__ = ["equilibrium", "linearize", "run_command", "rigid_reference"]
+
+ZERO_TOL = 1e-4  # |λ| below ZERO_TOL·Ω is "near zero" (a period above 10⁴ orbits)
+SHARE_MIN = 0.2  # a group with at least this share of the mode joins its label
+GROUPS = {
+    "yaw_roll": "roll/yaw (out-of-plane)",
+    "pitch": "pitch",
+    "boom_in": "boom in-plane",
+    "boom_out": "boom out-of-plane",
+}
+NOTE = (
+    "linearized with the radiation force off (nu = 0) at t = 0: radiation is time dependent and "
+    "breaks the equilibrium; gravity gradient, axial force and damping as in the scenario"
+)
+
+
+def equilibrium(f, jac, x0, max_iter: int = 40):
+    """Least-squares Newton on f(x) = 0 from x0, with step halving; (x, residual norm, iters)."""
+    x = np.asarray(x0, dtype=float).copy()
+    r = f(x)
+    norm = float(np.linalg.norm(r))
+    it = 0
+    for it in range(1, max_iter + 1):  # noqa: B007 (the count is returned)
+        dx = np.linalg.lstsq(jac(x), -r, rcond=None)[0]
+        step, accepted = 1.0, False
+        for _ in range(30):
+            xn = x + step * dx
+            rn = f(xn)
+            nn = float(np.linalg.norm(rn))
+            if np.all(np.isfinite(rn)) and nn <= norm:
+                accepted = True
+                break
+            step *= 0.5
+        if not accepted:
+            break
+        x, r, improvement, norm = xn, rn, norm - nn, nn
+        if norm == 0.0 or np.linalg.norm(step * dx) <= 1e-14 * (1.0 + np.linalg.norm(x)):
+            break
+        if improvement <= 1e-3 * norm and step < 1.0:
+            break
+    return x, norm, it
+
+
+def rigid_reference(inertia: np.ndarray, omega: float) -> dict:
+    """§9 rigid-body frequencies for the inertia [J] in the orbital axes (x vertical, z normal)."""
+    ix, iy, iz = (float(inertia[k, k]) for k in range(3))
+    k1, k3 = (iz - ix) / iy, (iz - iy) / ix
+    # s⁴ + s²Ω²(1 + 3k1 + k1k3) + 4Ω⁴k1k3 = 0, in z = s²
+    zs = np.roots([1.0, omega**2 * (1 + 3 * k1 + k1 * k3), 4 * omega**4 * k1 * k3])
+    out = []
+    for z in sorted(zs, key=lambda z: -z.real):
+        stable = abs(z.imag) <= 1e-12 * abs(z) and z.real < 0
+        w = math.sqrt(-z.real) if stable else float("nan")
+        out.append(_freq(w, omega) | {"stable": bool(stable), "s_squared": [z.real, z.imag]})
+    # I_x = I_y to rounding (equal booms) is neutral pitch, not a frequency of 1e-11 rad/s
+    pitch_sq = 0.0 if abs(iy - ix) <= 1e-9 * iz else 3 * omega**2 * (iy - ix) / iz
+    pitch = _freq(math.sqrt(pitch_sq) if pitch_sq >= 0 else float("nan"), omega)
+    pitch |= {"stable": pitch_sq >= 0, "stiffness_per_Iz": pitch_sq}
+    if pitch_sq < 0:
+        pitch["growth_rate_s"] = math.sqrt(-pitch_sq)
+    off = float(max(abs(inertia[0, 1]), abs(inertia[0, 2]), abs(inertia[1, 2])))
+    return {
+        "Ix_kg_m2": ix,
+        "Iy_kg_m2": iy,
+        "Iz_kg_m2": iz,
+        "max_product_kg_m2": off,
+        "principal_moments_kg_m2": np.linalg.eigvalsh(0.5 * (inertia + inertia.T)).tolist(),
+        "k1": k1,
+        "k3": k3,
+        "out_of_plane": out,
+        "pitch": pitch,
+    }
+
+
+def _freq(w: float, omega: float) -> dict:
+    period = 2 * math.pi / w if w > 0 else float("inf")
+    return {
+        "omega_rad_s": w,
+        "period_s": period,
+        "period_orbits": period * omega / (2 * math.pi),
+    }
+
+
+def _phase(z: complex) -> float:
+    """Phase in degrees in (−180, 180], rounding noise of 0° and 180° removed."""
+    ph = float(np.degrees(np.angle(z)))
+    if abs(ph) < 1e-6:
+        return 0.0
+    return 180.0 if abs(abs(ph) - 180.0) < 1e-6 else ph
+
+
+def _shape(vec: np.ndarray, states: list[str], weights: np.ndarray, cfg: np.ndarray) -> dict:
+    """Shares of the groups and the normalized mass-weighted configuration part of a mode."""
+    c = vec[cfg] * weights
+    big = int(np.argmax(np.abs(c)))
+    if abs(c[big]) == 0:
+        c = vec[cfg].astype(complex)
+        big = int(np.argmax(np.abs(c)))
+    c = c / c[big]  # dominant component 1 ∠ 0°
+    names = [states[i] for i in cfg]
+    e = np.abs(c) ** 2
+    total = e.sum()
+    groups = {g: 0.0 for g in GROUPS}
+    for name, ek in zip(names, e, strict=True):
+        if name in ("theta1", "theta2"):
+            groups["yaw_roll"] += ek
+        elif name == "theta3":
+            groups["pitch"] += ek
+        elif name.startswith("q"):
+            groups["boom_in" if int(name[1:]) % 2 else "boom_out"] += ek
+    shares = {g: float(v / total) for g, v in groups.items()}
+    order = sorted(shares, key=lambda g: -shares[g])
+    label = " + ".join(GROUPS[g] for g in order if g == order[0] or shares[g] >= SHARE_MIN)
+    shape = {n: [float(abs(ck)), _phase(ck)] for n, ck in zip(names, c, strict=True)}
+    return {"label": label, "shares": shares, "shape": shape}
+
+
+def linearize(scenario: dict) -> dict:
+    """Equilibrium, eigenvalues, modes and the rigid reference of a resolved scenario."""
+    res = resolve(scenario)
+    n = len(scenario["booms"])
+    model = load_model(n, "euler", keys=["f", "jac_f_x", "inertia"])
+    try:
+        pvec = res.vector(model.parameters)
+    except KeyError as exc:
+        raise ModelError(exc.args[0]) from None
+    states = model.states
+    nx, nq = model.nx, 2 * n
+    omega = res.orbital_rate_rad_s
+    orbit_s = res.orbital_period_s
+
+    def f(x):
+        return np.array(model.call("f", x, 0.0, pvec, 0.0), dtype=float).ravel()
+
+    def jac(x):
+        return np.array(model.call("jac_f_x", x, 0.0, pvec, 0.0), dtype=float)
+
+    x0 = np.zeros(nx)
+    x0[nq + 2] = omega  # ω = (0, 0, Ω); p = q = θ = 0
+    xeq, resid, iters = equilibrium(f, jac, x0)
+    a = jac(xeq)
+    lam, vecs = np.linalg.eig(a)
+
+    inertia_eq = np.array(model.call("inertia", xeq, pvec), dtype=float)
+    x_rigid = xeq.copy()
+    x_rigid[nq + 3 : 2 * nq + 3] = 0.0
+    inertia0 = np.array(model.call("inertia", x_rigid, pvec), dtype=float)
+    rigid = rigid_reference(inertia0, omega)
+    deformed = rigid_reference(inertia_eq, omega)
+
+    cfg = np.r_[nq + 3 : 2 * nq + 3, 2 * nq + 3 : nx]  # q1..q2n, θ1..θ3
+    weights = np.r_[np.ones(nq), np.sqrt(np.abs(np.diag(inertia_eq)))]
+    modes, other = [], []
+    for k in np.argsort(np.abs(lam.imag) + 1e-30 * np.abs(lam.real)):
+        lk = complex(lam[k])
+        info = _shape(vecs[:, k], states, weights, cfg)
+        if abs(lk) < ZERO_TOL * omega:
+            other.append({"kind": "near-zero", "eigenvalue": [lk.real, lk.imag], **info})
+        elif abs(lk.imag) <= 1e-9 * abs(lk):
+            kind = "real (unstable)" if lk.real > 0 else "real (decaying)"
+            other.append({"kind": kind, "eigenvalue": [lk.real, lk.imag], **info})
+        elif lk.imag > 0:
+            w = abs(lk.imag)
+            modes.append(
+                {
+                    "omega_rad_s": w,
+                    "period_s": 2 * math.pi / w,
+                    "period_orbits": 2 * math.pi / w / orbit_s,
+                    "damping_ratio": -lk.real / abs(lk),
+                    "eigenvalue": [lk.real, lk.imag],
+                    **info,
+                }
+            )
+
+    comparison = _compare(rigid, modes, other)
+    return {
+        "scenario": scenario["name"],
+        "note": NOTE,
+        "orbital_rate_rad_s": omega,
+        "orbital_period_s": orbit_s,
+        "boom_modal_omega_rad_s": [m.omega_rad_s for m in res.modes],
+        "equilibrium": {
+            "state": dict(zip(states, xeq.tolist(), strict=True)),
+            "residual_norm": resid,
+            "initial_residual_norm": float(np.linalg.norm(f(x0))),
+            "newton_iterations": iters,
+            "tip_deflection_m": [
+                float(xeq[nq + 3 + k] * res.modes[k // 2].phi_tip) for k in range(nq)
+            ],
+            "inertia_kg_m2": inertia_eq.tolist(),
+        },
+        "eigenvalues": [[float(z.real), float(z.imag)] for z in sorted(lam, key=abs)],
+        "modes": modes,
+        "non_oscillatory": other,
+        "rigid_reference": rigid,
+        "rigid_with_deformed_inertia": {
+            "note": "not a prediction (equations.md §9): the booms re-deflect as the body turns",
+            "pitch": deformed["pitch"],
+            "out_of_plane": deformed["out_of_plane"],
+        },
+        "comparison": comparison,
+    }
+
+
+def _compare(rigid: dict, modes: list[dict], other: list[dict]) -> list[dict]:
+    """Rigid frequencies beside the flexible modes that are most roll/yaw and most pitch."""
+    cands = [{**m, "_w": m["omega_rad_s"]} for m in modes]
+    cands += [{**m, "_w": abs(m["eigenvalue"][1])} for m in other]
+    rows = []
+    roll = sorted(cands, key=lambda m: -m["shares"]["yaw_roll"])[:2]
+    roll.sort(key=lambda m: m["_w"])
+    rig = sorted(rigid["out_of_plane"], key=lambda r: r["omega_rad_s"])
+    for i, (r, m) in enumerate(zip(rig, roll, strict=False), 1):
+        rows.append(_row(f"out-of-plane {i}", r["omega_rad_s"], m))
+    if cands:
+        m = max(cands, key=lambda m: m["shares"]["pitch"])
+        rows.append(_row("pitch", rigid["pitch"]["omega_rad_s"], m))
+    return rows
+
+
+def _row(name: str, w_rigid: float, m: dict) -> dict:
+    w = m["_w"]
+    rel = (w - w_rigid) / w_rigid if w_rigid > 0 else float("nan")
+    return {
+        "motion": name,
+        "rigid_omega_rad_s": w_rigid,
+        "flexible_omega_rad_s": w,
+        "relative_difference": rel,
+        "flexible_label": m["label"],
+    }
+
+
+def _fmt_period(seconds: float, orbit_s: float) -> str:
+    if not math.isfinite(seconds):
+        return f"{'—':>12} {'—':>9}"
+    return f"{seconds:12.6g} {seconds / orbit_s:9.4g}"
+
+
+def format_report(out: dict) -> str:
+    omega, orbit_s = out["orbital_rate_rad_s"], out["orbital_period_s"]
+    eq = out["equilibrium"]
+    st = eq["state"]
+    lines = [
+        f"{out['scenario']}: linearization about the planar gravity-gradient equilibrium",
+        f"  ({out['note']})",
+        f"orbital rate Ω = {omega:.7g} rad/s, period {orbit_s:.6g} s; boom modal ω = "
+        + ", ".join(f"{w:.6g}" for w in out["boom_modal_omega_rad_s"])
+        + " rad/s",
+        "",
+        f"equilibrium: Newton (least squares) from the rigid one, {eq['newton_iterations']} "
+        f"iterations, |f| = {eq['initial_residual_norm']:.3e} → {eq['residual_norm']:.3e}",
+        "  θ = ("
+        + ", ".join(f"{st[k]:.3e}" for k in ("theta1", "theta2", "theta3"))
+        + ") rad, ω = ("
+        + ", ".join(f"{st[k]:.6e}" for k in ("wx", "wy", "wz"))
+        + ") rad/s",
+        "  q = (" + ", ".join(f"{v:.4e}" for k, v in st.items() if k.startswith("q")) + ") m·kg^½",
+        "  tip deflections (v1, w1, …) = ("
+        + ", ".join(f"{v:.4g}" for v in eq["tip_deflection_m"])
+        + ") m",
+        "",
+        "oscillatory modes (shape: mass-weighted √J·θ and q, dominant = 1∠0°; shown ≥ 0.1):",
+        f"  {'ω rad/s':>12} {'ω/Ω':>9} {'period s':>12} {'orbits':>9} {'ζ':>9}  label / shape",
+    ]
+    for m in out["modes"]:
+        lines.append(
+            f"  {m['omega_rad_s']:12.6g} {m['omega_rad_s'] / omega:9.5g} "
+            f"{_fmt_period(m['period_s'], orbit_s)} {m['damping_ratio']:9.3g}  {m['label']}"
+        )
+        lines.append(" " * 57 + _shape_text(m["shape"]))
+    if out["non_oscillatory"]:
+        lines += ["", "non-oscillatory eigenvalues:"]
+        for m in out["non_oscillatory"]:
+            re, im = m["eigenvalue"]
+            lines.append(
+                f"  λ = {re:+.3e} {im:+.3e}i rad/s ({m['kind']}; |λ|/Ω = "
+                f"{math.hypot(re, im) / omega:.2e})  {m['label']}: {_shape_text(m['shape'])}"
+            )
+    rig = out["rigid_reference"]
+    lines += [
+        "",
+        f"rigid reference (§9, undeformed inertia): Ix = {rig['Ix_kg_m2']:.6g}, "
+        f"Iy = {rig['Iy_kg_m2']:.6g}, Iz = {rig['Iz_kg_m2']:.6g} kg·m², "
+        f"k1 = {rig['k1']:.6g}, k3 = {rig['k3']:.6g}",
+    ]
+    if rig["max_product_kg_m2"] > 1e-9 * rig["Iz_kg_m2"]:
+        lines.append(
+            f"  (products of inertia up to {rig['max_product_kg_m2']:.3g} kg·m²: the orbital "
+            "axes are not principal; the rigid formulas are approximate)"
+        )
+    lines.append(
+        f"  {'motion':<16} {'rigid ω':>12} {'flexible ω':>12} {'rel. diff':>10}  flexible mode"
+    )
+    for r in out["comparison"]:
+        rel = r["relative_difference"]
+        rel_text = f"{rel:10.3g}" if math.isfinite(rel) else f"{'—':>10}"
+        lines.append(
+            f"  {r['motion']:<16} {r['rigid_omega_rad_s']:12.6g} {r['flexible_omega_rad_s']:12.6g} "
+            f"{rel_text}  {r['flexible_label']}"
+        )
+    dp = out["rigid_with_deformed_inertia"]["pitch"]
+    lines.append(
+        f"  (rigid pitch formula with the deformed inertia would give {dp['omega_rad_s']:.4g} "
+        "rad/s: not valid, the booms re-deflect as the body pitches)"
+    )
+    return "\n".join(lines)
+
+
+def _shape_text(shape: dict) -> str:
+    parts = [
+        f"{k} {a:.2f}∠{round(ph) if round(ph) != -180 else 180}°"
+        for k, (a, ph) in shape.items()
+        if a >= 0.1
+    ]
+    return ", ".join(parts)
+
+
+def _finite(obj):
+    """The result with NaN and ±inf as null, so that the JSON is strict."""
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_finite(v) for v in obj]
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    return obj
+
+
+def run_command(args) -> int:
+    """The CLI entry: a user's mistake is a message on stderr and exit code 2, no traceback."""
+    try:
+        scenario = load_scenario(args.scenario, list(getattr(args, "set", None) or []))
+        out = linearize(scenario)
+    except (ScenarioError, ModelError) as exc:
+        print(f"lzeebe linearize: {exc}", file=sys.stderr)
+        return 2
+    print(format_report(out))
+    if getattr(args, "json", None):
+        path = Path(args.json)
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            text = json.dumps(_finite(out), indent=2, allow_nan=False)
+            path.write_text(text + "\n", encoding="utf-8")
+        except OSError as exc:
+            print(f"lzeebe linearize: cannot write {path}: {exc}", file=sys.stderr)
+            return 2
+        print(f"wrote {path}")
+    return 0
