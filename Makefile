@@ -43,6 +43,11 @@ simulate: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) bench/derive.py
+	$(PY) bench/functions.py
+	$(PY) bench/simulate.py
+
+validate: $(STAMP)
+	$(PY) validation/validate.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache

@@ -21,6 +21,7 @@ class AuditStep:
     derived: object
     outcome: str  # "matches", "differs: ...", or "derived" (no closed form to compare with)
     note: str = ""
+    form: str = ""  # LaTeX of the report's form the step was compared with, where it is short
 
     @property
     def matches(self) -> bool:
@@ -64,9 +65,9 @@ def audit_steps(d) -> list[AuditStep]:
     beta = report_forms.report_angles(s) if three else {}
     out: list[AuditStep] = []
 
-    def add(eq, title, derived, closed=None, subs=None, note=""):
+    def add(eq, title, derived, closed=None, subs=None, note="", form=""):
         outcome = "derived" if closed is None else compare(derived, closed, subs)
-        out.append(AuditStep(eq, title, derived, outcome, note))
+        out.append(AuditStep(eq, title, derived, outcome, note, form))
 
     add(
         "(10)",
@@ -181,6 +182,9 @@ def audit_steps(d) -> list[AuditStep]:
         "N_G = [ℓ̃_a]∂V_G/∂{ℓ_a}, from V_G",
         d["N_G"],
         report_forms.gravity_torque_48(s, d["J"]) if m.gravity_gradient else None,
+        form=r"N_{xG} = 3\Omega^2[(J_{zz}-J_{yy})\ell_{ya}\ell_{za} + J_{xy}\ell_{xa}\ell_{za}"
+        r" - J_{xz}\ell_{xa}\ell_{ya} + J_{yz}(\ell_{za}^2-\ell_{ya}^2)],\ \ldots\ \text{(48)}",
+        note="Compared with (48) written with the derived [J] (any β, any q).",
     )
     axial = dict(zip(energy.axial_load_symbols(s), d["a_axial"], strict=True))
     q_closed = report_forms.generalized_force_44(
@@ -191,6 +195,12 @@ def audit_steps(d) -> list[AuditStep]:
         "Q*: Lagrange's equations for q, the terms free of accelerations",
         d["Q_star"],
         q_closed,
+        form=r"Q^*_k = Q_k - \frac{\partial V}{\partial q_k} + \tfrac12\{\omega\}^T"
+        r"\Big[\frac{\partial J}{\partial q_k}\Big]\{\omega\} + \{\omega\}^T"
+        r"\Big\{\frac{\partial K}{\partial q_k}\Big\}"
+        r" - \big(\{\dot K^*\}^T\{\omega\}\big)_k",
+        note="Derived as d/dt(∂T/∂q̇_k) − ∂T/∂q_k + ∂V/∂q_k − Q_k = 0 with the accelerations "
+        "moved to [A]; compared with (44) assembled from the derived [J], {K}, V and Q.",
     )
     kdot = sum(
         (d["Kstar"].diff(qk) * pk for qk, pk in zip(s.q, s.p, strict=True)),
@@ -202,16 +212,40 @@ def audit_steps(d) -> list[AuditStep]:
         "N*: quasi-coordinate equations, the terms free of accelerations",
         d["N_star"],
         report_forms.moment_52(s, d["J"], d["K"], d["N_G"] + d["N_R"]),
+        form=r"\{N^*\} = \{N\}_G + \{N\}_R - [\dot J]\{\omega\}"
+        r" - [\tilde\omega]([J]\{\omega\} + \{K\})",
+        note="Derived as d/dt(∂T/∂ω) + [ω̃]∂T/∂ω − N = 0 with the accelerations moved to [A].",
     )
     add(
         "(59)",
         "[A] dynamic block: [[1, K*ᵀ], [K*, J]]",
         d["A_dyn"],
         report_forms.block_A_59(s, d["J"], d["Kstar"]),
+        form=r"\begin{bmatrix} 1 & [K^*]^T \\ [K^*] & [J] \end{bmatrix}"
+        r"\begin{Bmatrix} \dot p \\ \dot\omega \end{Bmatrix} = "
+        r"\begin{Bmatrix} Q^* \\ N^* \end{Bmatrix}",
     )
     add("(57)", "{θ̇} = [Θ]⁻¹({ω} − Ω{ℓ_c})", d["theta_rates"])
-    add("(59)–(61)", "[A] (Euler form, 18 × 18)", d["A"])
-    add("(60)–(61)", "{X} (Euler form)", d["X"])
+    block = (
+        r"[A] = \begin{bmatrix} 1 & [K^*]^T & 0 & 0 \\ [K^*] & [J] & 0 & 0 \\"
+        r" 0 & 0 & 1 & 0 \\ 0 & 0 & 0 & 1 \end{bmatrix},\quad \{X\} = \begin{Bmatrix}"
+        r" Q^* \\ N^* \\ p \\ [\Theta]^{-1}(\{\omega\} - \Omega\{\ell_c\})"
+        r" \end{Bmatrix},\quad \{x\} = (p, \omega, q, \theta)"
+    )
+    add(
+        "(59)–(61)",
+        "[A] (Euler form)",
+        d["A"],
+        form=block,
+        note="Assembled from the dynamic block (step '(59)') and the kinematic identities.",
+    )
+    add(
+        "(60)–(61)",
+        "{X} (Euler form)",
+        d["X"],
+        form=block,
+        note="Q* and N* as derived above, then {p} and the kinematics (57).",
+    )
     v_cons = d["V_G"] + energy.elastic_potential(s, axial=False)
     add(
         "§9",
@@ -227,6 +261,22 @@ def _latex(obj, limit=6000) -> str:
     if len(text) > limit:
         return ""
     return text
+
+
+def _entries(obj, limit=30000) -> list[str]:
+    """Element-by-element LaTeX of a matrix, for expressions too long to show whole."""
+    if not isinstance(obj, sp.MatrixBase):
+        tex = sp.latex(obj)
+        return [tex] if len(tex) <= limit else []
+    out = []
+    for r in range(obj.rows):
+        for c in range(obj.cols):
+            if obj[r, c] == 0:
+                continue
+            tex = sp.latex(obj[r, c])
+            label = f"[{r + 1}]" if obj.cols == 1 else f"[{r + 1},{c + 1}]"
+            out.append(rf"{label}:\quad " + (tex if len(tex) <= limit else r"\text{(too long)}"))
+    return out
 
 
 def render_markdown(model, steps: list[AuditStep], findings: list[str]) -> str:
@@ -261,16 +311,22 @@ def render_markdown(model, steps: list[AuditStep], findings: list[str]) -> str:
     lines += ["", "## Steps", ""]
     for k, st in enumerate(steps, 1):
         lines += [f"### {k}. {st.eq} {st.title}", ""]
+        if st.form:
+            lines += ["The report's form:", "", "$$", st.form, "$$", ""]
         tex = _latex(st.derived)
         if tex:
-            lines += ["$$", tex, "$$", ""]
+            lines += ["Derived:", "", "$$", tex, "$$", ""]
         else:
             n_ops = sp.count_ops(st.derived)
             lines += [
-                f"(expression of {n_ops} operations; print it with "
-                f"`lzeebe.derivation.derive(...)` — too long to render)",
+                f"Derived: {n_ops} operations, entry by entry (zero entries omitted):",
+                "",
+                "<details><summary>show the entries</summary>",
                 "",
             ]
+            for entry in _entries(st.derived):
+                lines += ["$$", entry, "$$", ""]
+            lines += ["</details>", ""]
         lines += [f"Outcome: {st.outcome}", ""]
         if st.note:
             lines += [st.note, ""]
