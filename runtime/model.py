@@ -169,9 +169,15 @@ def load_model(
                 break
             libs[lib] = so
         if libs:
-            for key in keys:
-                funcs[key] = ca.external(entries[key]["name"], str(libs[entries[key]["library"]]))
-            used = "compiled"
+            try:
+                for key in keys:
+                    lib = str(libs[entries[key]["library"]])
+                    funcs[key] = ca.external(entries[key]["name"], lib)
+                used = "compiled"
+            except RuntimeError:  # a cached library that does not load: use the serialized form
+                if backend == "compiled":
+                    raise
+                funcs = {}
         elif backend == "compiled":
             raise ModelError(
                 f"no working C compiler (cc/gcc): cannot compile {folder}; use backend='serialized'"

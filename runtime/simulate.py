@@ -80,6 +80,8 @@ def initial_state(res: Resolved, model: GeneratedModel, euler: GeneratedModel) -
 
 
 def _segments(res: Resolved, t_end: float) -> tuple[list[float], list[tuple[float, float]]]:
+    """Integration boundaries (shadow switches, then at most CHUNK_ORBITS apart) and the shadow
+    intervals within [0, t_end]."""
     env = res.scenario["environment"]
     if env["shadow"] == "cylindrical":
         intervals = shadow.shadow_intervals(res.geometry, 0.0, t_end)
@@ -94,7 +96,8 @@ def _segments(res: Resolved, t_end: float) -> tuple[list[float], list[tuple[floa
 def _nu(res: Resolved, intervals, t: float) -> float:
     if not res.scenario["environment"]["radiation"]:
         return 0.0
-    return 0.0 if any(a <= t <= b for a, b in intervals) else 1.0
+    # half-open [enter, exit): a step that starts at a switch sees the state after it
+    return 0.0 if any(a <= t < b for a, b in intervals) else 1.0
 
 
 def integrate_cvodes(res, model, x0, t_out, bounds, intervals, progress=None) -> RunResult:
@@ -112,7 +115,7 @@ def integrate_cvodes(res, model, x0, t_out, bounds, intervals, progress=None) ->
         "linear_multistep_method": run["cvodes_method"],
         "newton_scheme": "direct",
     }
-    ts, xs, nus = [t_out[0]], [x0], [_nu(res, intervals, t_out[0] + 1e-9)]
+    ts, xs, nus = [t_out[0]], [x0], [_nu(res, intervals, t_out[0])]
     steps = nfev = 0
     reason = None
     wall = 0.0
@@ -171,9 +174,7 @@ def integrate_rk4gill(res, model, x0, t_out, bounds, intervals, progress=None) -
     run = res.scenario["run"]
     pvec = res.vector(model.parameters)
     f = model["f"]
-    switches = [
-        b for b in bounds[1:-1] if any(abs(b - a) < 1e-6 or abs(b - c) < 1e-6 for a, c in intervals)
-    ]
+    switches = [t for a, b in intervals for t in (a, b) if t_out[0] < t < t_out[-1]]
 
     def rhs(t, y):
         return np.array(f(y, t, pvec, _nu(res, intervals, t))).ravel()
@@ -205,13 +206,13 @@ def integrate_rk4gill(res, model, x0, t_out, bounds, intervals, progress=None) -
         should_stop=should_stop,
     )
     wall = time.perf_counter() - w0
-    nus = np.array([_nu(res, intervals, tt + 1e-9) for tt in out.t])
+    nus = np.array([_nu(res, intervals, tt) for tt in out.t])
     return RunResult(
         out.t, out.y, nus, out.finished, out.message, out.steps, out.rhs_evaluations, wall
     )
 
 
-def trajectory_table(res: Resolved, model: GeneratedModel, run: RunResult, intervals) -> np.ndarray:
+def trajectory_table(res: Resolved, model: GeneratedModel, run: RunResult) -> np.ndarray:
     """One row per output instant, in the columns of :func:`outputs.trajectory_columns`."""
     n = len(res.modes)
     nq = 2 * n
@@ -239,7 +240,6 @@ def trajectory_table(res: Resolved, model: GeneratedModel, run: RunResult, inter
     table[:, 7 + 2 * nq : 7 + 3 * nq] = defl
     table[:, -2] = dark
     table[:, -1] = jac
-    del intervals
     return table
 
 
@@ -284,7 +284,7 @@ def simulate(scenario: dict, out_dir: Path, quiet: bool = False) -> dict:
 
     w0 = time.perf_counter()
     columns = outputs.trajectory_columns(n)
-    table = trajectory_table(res, model, run, intervals)
+    table = trajectory_table(res, model, run)
     outputs.write_trajectory_csv(out_dir / "trajectory.csv", columns, table)
     csv_wall = time.perf_counter() - w0
     w0 = time.perf_counter()
