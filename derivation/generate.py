@@ -97,6 +97,9 @@ def write_model(root: Path, model: ModelDescription, with_audit: bool = True) ->
         }
         for sym in d.symbols.parameters
     ]
+    readme = folder / "README.md"
+    readme.write_text(model_readme(model, forms, params))
+    written.append(readme)
     manifest = {
         "generator": "lzeebe derive",
         "model": model.as_dict(),
@@ -121,6 +124,46 @@ def write_model(root: Path, model: ModelDescription, with_audit: bool = True) ->
         path.write_text(audit_markdown(model, d))
         written.append(path)
     return written
+
+
+def model_readme(model: ModelDescription, forms: dict, params: list[dict]) -> str:
+    """The generated functions' signatures, state order and parameter order, for a reader."""
+    lines = [
+        f"# generated/{model.name}: {model.n_booms} booms, {model.modes_per_boom} mode per boom",
+        "",
+        "Written by `lzeebe derive`; do not edit (the runtime refuses edited files).",
+        "",
+        "    # EOM: [A] ẋ = {X}  (Eqs. 58–62);  f = [A]⁻¹{X}",
+        "",
+        "Inputs: `x` state (order below), `t` time [s], `p` parameters (order below, SI), "
+        "`nu` sunlit fraction ν ∈ [0, 1]. Each function is in `<form>_<name>.casadi` "
+        "(CasADi serialization) and in the C files (`lzeebe_" + model.name + "_core.c`, "
+        "`_extra.c`).",
+        "",
+    ]
+    for form, entry in forms.items():
+        lines += [
+            f"## {form} form",
+            "",
+            "State order: " + ", ".join(f"`{n}`" for n in entry["states"]) + ".",
+            "",
+            "| function | inputs → outputs | what |",
+            "|---|---|---|",
+        ]
+        for fn in entry["functions"].values():
+            sig = f"({', '.join(fn['inputs'])}) → ({', '.join(fn['outputs'])})"
+            lines.append(f"| `{fn['name']}` | {sig} | {fn['doc']} |")
+        lines.append("")
+    lines += [
+        "## Parameters, in vector order",
+        "",
+        "| # | name | unit | meaning |",
+        "|---|---|---|---|",
+    ]
+    lines += [
+        f"| {k} | `{p['name']}` | {p['unit']} | {p['meaning']} |" for k, p in enumerate(params)
+    ]
+    return "\n".join(lines) + "\n"
 
 
 def write_all(root: Path = GENERATED_DIR, models=MODELS) -> list[Path]:

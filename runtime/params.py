@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .model import ModelError
 from .modes import BoomMode, boom_mode
 from .scenario import orbit_radius_m, orbital_rate_rad_s
 from .shadow import OrbitGeometry
@@ -37,7 +38,7 @@ class Resolved:
         """The parameter vector in the order ``names`` (from the manifest)."""
         missing = [n for n in names if n not in self.values]
         if missing:
-            raise KeyError(
+            raise ModelError(
                 f"the generated model expects parameters this runtime does not "
                 f"provide: {', '.join(missing)}; run `lzeebe derive`"
             )

@@ -24,6 +24,7 @@ from .rk4gill import integrate as rk4gill_integrate
 from .scenario import ScenarioError, load_scenario
 
 EULER_LIMIT_RAD = math.radians(85.0)
+EULER_CHECK_S = 5.0  # the Euler form is checked against EULER_LIMIT_RAD at least this often
 CHUNK_ORBITS = 1.0  # longest stretch handed to CVODES in one call (Ctrl-C is seen between calls)
 
 
@@ -100,77 +101,119 @@ def _nu(res: Resolved, intervals, t: float) -> float:
     return 0.0 if any(a <= t < b for a, b in intervals) else 1.0
 
 
+def euler_limit_message(theta1: float, t: float) -> str:
+    return (
+        f"|θ1| reached {math.degrees(abs(theta1)):.1f}° at t = {t:.6g} s: the Euler form is "
+        'singular at ±90°; use [run] attitude = "quaternion" for tumbling runs'
+    )
+
+
+class _Cvodes:
+    """CVODES over one span at a time, with the generated Jacobian; counts steps and time."""
+
+    def __init__(self, res, model):
+        run = res.scenario["run"]
+        self.pvec = res.vector(model.parameters)
+        ode = ode_function(model)
+        x = ca.MX.sym("x", model.nx)
+        t = ca.MX.sym("t")
+        pp = ca.MX.sym("pp", len(self.pvec) + 1)
+        self.dae = {"x": x, "t": t, "p": pp, "ode": ode(x, t, pp[:-1], pp[-1])}
+        self.opts = {
+            "abstol": run["atol"],
+            "reltol": run["rtol"],
+            "max_num_steps": 1_000_000,
+            "linear_multistep_method": run["cvodes_method"],
+            "newton_scheme": "direct",
+        }
+        self.steps = self.nfev = 0
+        self.wall = 0.0
+
+    def __call__(self, ta: float, grid: list[float], x0: np.ndarray, nu: float) -> np.ndarray:
+        """States at the instants ``grid`` (all > ta), one row each; RuntimeError on failure."""
+        w0 = time.perf_counter()
+        try:
+            integ = ca.integrator("cvodes_run", "cvodes", self.dae, ta, grid, self.opts)
+            out = integ(x0=x0, p=np.append(self.pvec, nu))
+            st = integ.stats()
+            self.steps += int(st.get("nsteps", 0))
+            self.nfev += int(st.get("nfevals", 0))
+        finally:
+            self.wall += time.perf_counter() - w0
+        return np.array(out["xf"]).T
+
+
 def integrate_cvodes(res, model, x0, t_out, bounds, intervals, progress=None) -> RunResult:
-    run = res.scenario["run"]
-    pvec = res.vector(model.parameters)
-    ode = ode_function(model)
-    x = ca.MX.sym("x", model.nx)
-    t = ca.MX.sym("t")
-    pp = ca.MX.sym("pp", len(pvec) + 1)
-    dae = {"x": x, "t": t, "p": pp, "ode": ode(x, t, pp[:-1], pp[-1])}
-    opts = {
-        "abstol": run["atol"],
-        "reltol": run["rtol"],
-        "max_num_steps": 1_000_000,
-        "linear_multistep_method": run["cvodes_method"],
-        "newton_scheme": "direct",
-    }
+    """CVODES segment by segment (shadow switches are segment ends). The Euler form is checked
+    every EULER_CHECK_S against |θ1| → 90°; on a failure the segment is redone one output
+    interval at a time, so every instant reached before it is kept."""
+    cv = _Cvodes(res, model)
+    euler = model.form == "euler"
     ts, xs, nus = [t_out[0]], [x0], [_nu(res, intervals, t_out[0])]
-    steps = nfev = 0
     reason = None
-    wall = 0.0
     xcur = x0
+
+    def accept(grid, xf, nu):
+        """Keep the output instants of (grid, xf); return a reason to stop, or None."""
+        for tt, xx in zip(grid, xf, strict=True):
+            if euler and abs(xx[-3]) > EULER_LIMIT_RAD:
+                return euler_limit_message(xx[-3], tt)
+            if not np.all(np.isfinite(xx)):
+                return f"the state became non-finite near t = {tt:.6g} s"
+            if np.any(np.isclose(t_out, tt, rtol=0, atol=1e-9)):
+                ts.append(tt)
+                xs.append(xx)
+                nus.append(nu)
+        return None
+
     try:
         for ta, tb in zip(bounds[:-1], bounds[1:], strict=True):
-            grid = [tt for tt in t_out if ta < tt < tb] + [tb]
+            grid = sorted({tt for tt in t_out if ta < tt < tb} | {tb})
+            if euler:
+                grid = sorted(set(grid) | set(np.arange(ta, tb, EULER_CHECK_S)[1:]))
             nu = _nu(res, intervals, 0.5 * (ta + tb))
-            w0 = time.perf_counter()
-            integ = ca.integrator("cvodes_run", "cvodes", dae, ta, grid, opts)
             try:
-                out = integ(x0=xcur, p=np.append(pvec, nu))
+                xf = cv(ta, grid, xcur, nu)
             except RuntimeError as exc:
-                wall += time.perf_counter() - w0
-                reason = f"CVODES failed between t = {ta:.6g} s and {tb:.6g} s: {exc}"
+                # Redo the segment instant by instant to keep what can be reached.
+                reason = None
+                t_prev, x_prev = ta, xcur
+                for tt in grid:
+                    try:
+                        xx = cv(t_prev, [tt], x_prev, nu)
+                    except RuntimeError:
+                        break
+                    reason = accept([tt], xx, nu)
+                    if reason:
+                        break
+                    t_prev, x_prev = tt, xx[-1]
+                reason = reason or (
+                    f"CVODES failed after t = {t_prev:.6g} s (in the segment {ta:.6g}–{tb:.6g} s): "
+                    f"{str(exc).splitlines()[-1] if str(exc) else exc}"
+                )
                 break
-            wall += time.perf_counter() - w0
-            st = integ.stats()
-            steps += int(st.get("nsteps", 0))
-            nfev += int(st.get("nfevals", 0))
-            xf = np.array(out["xf"]).T
-            keep = [
-                k for k, tt in enumerate(grid) if np.any(np.isclose(t_out, tt, rtol=0, atol=1e-9))
-            ]
-            if model.form == "euler":
-                bad = np.nonzero(np.abs(xf[:, -3]) > EULER_LIMIT_RAD)[0]
-                if bad.size:
-                    k0 = bad[0]
-                    keep = [k for k in keep if k < k0]
-                    ts += [grid[k] for k in keep]
-                    xs += [xf[k] for k in keep]
-                    nus += [nu] * len(keep)
-                    reason = (
-                        f"|θ1| reached {math.degrees(abs(xf[k0, -3])):.1f}° at "
-                        f"t = {grid[k0]:.6g} s: the Euler form is singular at ±90°; use "
-                        '[run] attitude = "quaternion" for tumbling runs'
-                    )
-                    break
-            ts += [grid[k] for k in keep]
-            xs += [xf[k] for k in keep]
-            nus += [nu] * len(keep)
+            reason = accept(grid, xf, nu)
+            if reason:
+                break
             xcur = xf[-1]
-            if not np.all(np.isfinite(xcur)):
-                reason = f"the state became non-finite near t = {tb:.6g} s"
-                break
             if progress is not None:
                 progress(tb)
     except KeyboardInterrupt:
         reason = f"interrupted by the user (Ctrl-C) after t = {ts[-1]:.6g} s"
     return RunResult(
-        np.array(ts), np.array(xs), np.array(nus), reason is None, reason, steps, nfev, wall
+        np.array(ts),
+        np.array(xs),
+        np.array(nus),
+        reason is None,
+        reason,
+        cv.steps,
+        cv.nfev,
+        cv.wall,
     )
 
 
 def integrate_rk4gill(res, model, x0, t_out, bounds, intervals, progress=None) -> RunResult:
+    """The report's Runge–Kutta–Gill with step doubling, landing on the shadow switches."""
     run = res.scenario["run"]
     pvec = res.vector(model.parameters)
     f = model["f"]
@@ -179,37 +222,40 @@ def integrate_rk4gill(res, model, x0, t_out, bounds, intervals, progress=None) -
     def rhs(t, y):
         return np.array(f(y, t, pvec, _nu(res, intervals, t))).ravel()
 
+    rows: list[tuple[float, np.ndarray]] = []
     stopped = {"reason": None}
-
-    def should_stop():
-        return stopped["reason"]
 
     def callback(t, y):
         if model.form == "euler" and abs(y[-3]) > EULER_LIMIT_RAD:
-            stopped["reason"] = (
-                f"|θ1| reached {math.degrees(abs(y[-3])):.1f}° at t = {t:.6g} s: "
-                "the Euler form is singular at ±90°"
-            )
+            stopped["reason"] = euler_limit_message(y[-3], t)
+            return
+        rows.append((t, np.array(y, copy=True)))
         if progress is not None:
             progress(t)
 
     w0 = time.perf_counter()
-    out = rk4gill_integrate(
-        rhs,
-        t_out,
-        x0,
-        h0=run["rk4_step_s"],
-        rtol=run["rtol"],
-        atol=run["atol"],
-        breakpoints=switches,
-        callback=callback,
-        should_stop=should_stop,
-    )
+    try:
+        out = rk4gill_integrate(
+            rhs,
+            t_out,
+            x0,
+            h0=run["rk4_step_s"],
+            rtol=run["rtol"],
+            atol=run["atol"],
+            breakpoints=switches,
+            callback=callback,
+            should_stop=lambda: stopped["reason"],
+        )
+        steps, nfev = out.steps, out.rhs_evaluations
+        reason = None if out.finished else (stopped["reason"] or out.message)
+    except KeyboardInterrupt:
+        steps = nfev = 0
+        reason = f"interrupted by the user (Ctrl-C) after t = {rows[-1][0]:.6g} s"
     wall = time.perf_counter() - w0
-    nus = np.array([_nu(res, intervals, tt) for tt in out.t])
-    return RunResult(
-        out.t, out.y, nus, out.finished, out.message, out.steps, out.rhs_evaluations, wall
-    )
+    t = np.array([r[0] for r in rows])
+    x = np.array([r[1] for r in rows])
+    nus = np.array([_nu(res, intervals, tt) for tt in t])
+    return RunResult(t, x, nus, reason is None, reason, steps, nfev, wall)
 
 
 def trajectory_table(res: Resolved, model: GeneratedModel, run: RunResult) -> np.ndarray:
