@@ -111,7 +111,7 @@ def euler_limit_message(theta1: float, t: float) -> str:
 class _Cvodes:
     """CVODES over one span at a time, with the generated Jacobian; counts steps and time."""
 
-    def __init__(self, res, model):
+    def __init__(self, res, model, quiet=False):
         run = res.scenario["run"]
         self.pvec = res.vector(model.parameters)
         ode = ode_function(model)
@@ -125,6 +125,7 @@ class _Cvodes:
             "max_num_steps": 1_000_000,
             "linear_multistep_method": run["cvodes_method"],
             "newton_scheme": "direct",
+            "disable_internal_warnings": bool(quiet),
         }
         self.steps = self.nfev = 0
         self.wall = 0.0
@@ -143,11 +144,13 @@ class _Cvodes:
         return np.array(out["xf"]).T
 
 
-def integrate_cvodes(res, model, x0, t_out, bounds, intervals, progress=None) -> RunResult:
+def integrate_cvodes(
+    res, model, x0, t_out, bounds, intervals, progress=None, quiet=False
+) -> RunResult:
     """CVODES segment by segment (shadow switches are segment ends). The Euler form is checked
     every EULER_CHECK_S against |θ1| → 90°; on a failure the segment is redone one output
     interval at a time, so every instant reached before it is kept."""
-    cv = _Cvodes(res, model)
+    cv = _Cvodes(res, model, quiet)
     euler = model.form == "euler"
     ts, xs, nus = [t_out[0]], [x0], [_nu(res, intervals, t_out[0])]
     reason = None
@@ -212,7 +215,9 @@ def integrate_cvodes(res, model, x0, t_out, bounds, intervals, progress=None) ->
     )
 
 
-def integrate_rk4gill(res, model, x0, t_out, bounds, intervals, progress=None) -> RunResult:
+def integrate_rk4gill(
+    res, model, x0, t_out, bounds, intervals, progress=None, quiet=False
+) -> RunResult:
     """The report's Runge–Kutta–Gill with step doubling, landing on the shadow switches."""
     run = res.scenario["run"]
     pvec = res.vector(model.parameters)
@@ -323,7 +328,7 @@ def simulate(scenario: dict, out_dir: Path, quiet: bool = False) -> dict:
 
     integrate = integrate_rk4gill if run_cfg["integrator"] == "rk4-gill" else integrate_cvodes
     try:
-        run = integrate(res, model, x0, t_out, bounds, intervals, progress)
+        run = integrate(res, model, x0, t_out, bounds, intervals, progress, quiet=quiet)
     finally:
         if bar is not None:
             bar.close()
