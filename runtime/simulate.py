@@ -81,11 +81,13 @@ def initial_state(res: Resolved, model: GeneratedModel, euler: GeneratedModel) -
 
 
 def _segments(res: Resolved, t_end: float) -> tuple[list[float], list[tuple[float, float]]]:
-    """Integration boundaries (shadow switches, then at most CHUNK_ORBITS apart) and the shadow
-    intervals within [0, t_end]."""
+    """Integration boundaries in [0, t_end] (the shadow switches, and at most CHUNK_ORBITS apart)
+    and the shadow intervals that start before t_end (not clipped at t_end)."""
     env = res.scenario["environment"]
     if env["shadow"] == "cylindrical":
-        intervals = shadow.shadow_intervals(res.geometry, 0.0, t_end)
+        # Found past t_end, so that a run ending in shadow does not see a clipped "exit" there.
+        horizon = t_end + res.orbital_period_s
+        intervals = shadow.shadow_intervals(res.geometry, 0.0, horizon)
         switches = list(shadow.switch_times(res.geometry, 0.0, t_end))
     else:
         intervals, switches = [], []
