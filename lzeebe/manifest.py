@@ -24,10 +24,18 @@ def sha256_file(path: Path) -> str:
     return sha256_bytes(Path(path).read_bytes())
 
 
+# Modules that only write or check the audit (generated/derivation.md): `lzeebe derive --check`
+# covers them; they do not change the equations, so the runtime's staleness check skips them.
+AUDIT_ONLY = ("audit.py", "report_forms.py")
+
+
 def derivation_hash(model: dict, derivation_dir: Path = DERIVATION_DIR) -> str:
-    """Hash of the derivation's inputs (the model description) and code (derivation/*.py)."""
+    """Hash of the derivation's inputs (the model description) and of the code that makes the
+    equations and the generated functions (derivation/*.py but the audit-only modules)."""
     h = hashlib.sha256(json.dumps(model, sort_keys=True).encode())
     for src in sorted(Path(derivation_dir).glob("*.py")):
+        if src.name in AUDIT_ONLY:
+            continue
         h.update(src.name.encode() + b"\0" + src.read_bytes() + b"\0")
     return h.hexdigest()
 

@@ -264,8 +264,9 @@ def random_values(n: int, rng, report_angles: bool = False) -> dict:
     v["eps_G"] = 1.0
     v["eps_A"] = 1.0
     v["t"] = rng.uniform(0, 10)
-    for nm, val in zip(("n_E", "psi0", "incl", "lambda_N", "alpha", "lambda_E0"),
-                       rng.uniform(0, 1, 6), strict=True):
+    for nm, val in zip(
+        ("n_E", "psi0", "incl", "lambda_N", "alpha", "lambda_E0"), rng.uniform(0, 1, 6), strict=True
+    ):
         v[nm] = val
     # Hub: second moment S (SPD) → inertia J = tr(S)·1 − S, a physically valid inertia.
     rot = Rotation.random(random_state=rng).as_matrix()
@@ -329,16 +330,23 @@ def test_particle_sets_reproduce_the_modal_integrals():
         assert np.all(m > 0)
         np.testing.assert_allclose(
             [m @ f**2, m @ (x * f), m @ x**2, m @ f],
-            [1.0, v[f"b{i}"], v[f"J{i}"], 0.0], rtol=1e-12, atol=1e-12)
+            [1.0, v[f"b{i}"], v[f"J{i}"], 0.0],
+            rtol=1e-12,
+            atol=1e-12,
+        )
     # The hub particles have the hub inertia.
-    s_h = sum(2 * v["m_h"] * np.outer(r, r) for r in (
-        np.array([v[f"h{k}x"], v[f"h{k}y"], v[f"h{k}z"]]) for k in (1, 2, 3)))
+    s_h = sum(
+        2 * v["m_h"] * np.outer(r, r)
+        for r in (np.array([v[f"h{k}x"], v[f"h{k}y"], v[f"h{k}z"]]) for k in (1, 2, 3))
+    )
     j_h = np.trace(s_h) * np.eye(3) - s_h
-    expected = np.array([
-        [v["Jxxo"], -v["Jxyo"], -v["Jxzo"]],
-        [-v["Jxyo"], v["Jyyo"], -v["Jyzo"]],
-        [-v["Jxzo"], -v["Jyzo"], v["Jzzo"]],
-    ])
+    expected = np.array(
+        [
+            [v["Jxxo"], -v["Jxyo"], -v["Jxzo"]],
+            [-v["Jxyo"], v["Jyyo"], -v["Jyzo"]],
+            [-v["Jxzo"], -v["Jyzo"], v["Jzzo"]],
+        ]
+    )
     np.testing.assert_allclose(j_h, expected, rtol=1e-12, atol=1e-12)
 
 
@@ -370,8 +378,7 @@ def test_each_force_matters_in_the_comparison():
     values = random_values(3, rng)
     base_k = kane_numeric(3)(values)[1]
     base_p = project_numeric(3)(values)[1]
-    for off in ({"nu": 0.0}, {"eps_G": 0.0}, {"eps_A": 0.0},
-                {"C1": 0.0, "C2": 0.0, "C3": 0.0}):
+    for off in ({"nu": 0.0}, {"eps_G": 0.0}, {"eps_A": 0.0}, {"C1": 0.0, "C2": 0.0, "C3": 0.0}):
         v = {**values, **off}
         err_m, err_f = relative_differences(3, v)
         assert err_m < TOL and err_f < TOL, off

@@ -56,7 +56,8 @@ def eq79a(lam_e, lam_n, psi, inc, alpha):
     """The sheet's explicit (79a) left-hand side (divided by R_c)."""
     return (
         np.cos(lam_e) * (np.cos(psi) * np.cos(lam_n) - np.sin(psi) * np.cos(inc) * np.sin(lam_n))
-        + np.sin(lam_e) * np.cos(alpha)
+        + np.sin(lam_e)
+        * np.cos(alpha)
         * (np.cos(psi) * np.sin(lam_n) + np.sin(psi) * np.cos(inc) * np.cos(lam_n))
         + np.sin(lam_e) * np.sin(alpha) * np.sin(psi) * np.sin(inc)
     )
