@@ -344,7 +344,9 @@ def simulate(scenario: dict, out_dir: Path, quiet: bool = False) -> dict:
     shown = [(a, b) for a, b in intervals if a <= run.t[-1]] if len(run.t) else []
     outputs.plot_run(out_dir, scenario["name"], columns, table, res.orbital_period_s, shown)
     plot_wall = time.perf_counter() - w0
-    tips = table[:, 7 + 4 * n : 7 + 6 * n] if len(table) else np.zeros((0, 1))
+    first_tip = columns.index("tip_v1_m")
+    tips = table[:, first_tip : first_tip + 2 * n]
+    h = table[:, columns.index("jacobi_J")]
     summary = {
         "finished": run.finished,
         "stopped_reason": run.stopped_reason,
@@ -366,15 +368,14 @@ def simulate(scenario: dict, out_dir: Path, quiet: bool = False) -> dict:
         "attitude": model.form,
         "backend": model.backend,
         "jacobi_relative_drift": (
-            float(np.max(np.abs(table[:, -1] - table[0, -1])) / abs(table[0, -1]))
-            if len(table)
+            float(np.max(np.abs(h - h[0])) / max(abs(h[0]), np.finfo(float).tiny))
+            if len(h)
             else 0.0
         ),
     }
     if model.form == "quaternion" and len(run.x):
         norms = np.linalg.norm(run.x[:, -4:], axis=1)
         summary["quaternion_norm_drift"] = float(np.max(np.abs(norms - 1.0)))
-    summary["total_wall_s"] = time.perf_counter() - t_start
     outputs.atomic_write_json(out_dir / "summary.json", summary)
     return summary
 
