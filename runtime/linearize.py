@@ -1,10 +1,11 @@
 """``lzeebe linearize``: small motion about the planar gravity-gradient equilibrium.
 
 The equilibrium (equations.md §9) is θ = 0, ω = Ωℓ_c = (0, 0, Ω), p = q̇ = 0 with the booms at
-their static deflection. It is found by a least-squares Newton iteration on the full f(x) = 0 of
-the generated Euler-form model (non-singular at θ = 0), started at the rigid equilibrium (q = 0)
-and using the generated ∂f/∂x; the Jacobian can be singular (pitch is neutral for equal booms),
-hence least squares. The motion is then the eigen-decomposition of that ∂f/∂x.
+their static deflection. It is found by a Newton-type (Levenberg–Marquardt) solve of the full
+f(x) = 0 of the generated Euler-form model (non-singular at θ = 0), started at the rigid
+equilibrium (q = 0) and using the generated ∂f/∂x; the Jacobian can be singular (pitch is
+neutral for equal booms), hence a damped least-squares step. The motion is then the
+eigen-decomposition of that ∂f/∂x.
 
 Evaluated with the radiation force off (ν = 0) at t = 0: radiation is time dependent and
 breaks the equilibrium. Gravity gradient, the axial-force term and structural damping are as the
@@ -28,6 +29,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from scipy import optimize
 
 from .model import ModelError, load_model
 from .params import resolve
@@ -49,31 +51,19 @@ NOTE = (
 )
 
 
-def equilibrium(f, jac, x0, max_iter: int = 40):
-    """Least-squares Newton on f(x) = 0 from x0, with step halving; (x, residual norm, iters)."""
-    x = np.asarray(x0, dtype=float).copy()
-    r = f(x)
-    norm = float(np.linalg.norm(r))
-    it = 0
-    for it in range(1, max_iter + 1):  # noqa: B007 (the count is returned)
-        dx = np.linalg.lstsq(jac(x), -r, rcond=None)[0]
-        step, accepted = 1.0, False
-        for _ in range(30):
-            xn = x + step * dx
-            rn = f(xn)
-            nn = float(np.linalg.norm(rn))
-            if np.all(np.isfinite(rn)) and nn <= norm:
-                accepted = True
-                break
-            step *= 0.5
-        if not accepted:
-            break
-        x, r, improvement, norm = xn, rn, norm - nn, nn
-        if norm == 0.0 or np.linalg.norm(step * dx) <= 1e-14 * (1.0 + np.linalg.norm(x)):
-            break
-        if improvement <= 1e-3 * norm and step < 1.0:
-            break
-    return x, norm, it
+def equilibrium(f, jac, x0, max_iter: int = 100):
+    """Newton-type solve of f(x) = 0 from x0 with the generated Jacobian (SciPy's
+    Levenberg–Marquardt, MINPACK's lmder: Gauss–Newton steps, damped only where needed, so a
+    singular ∂f/∂x — the neutral pitch of equal booms — does no harm).
+    Returns (x, residual norm, Jacobian evaluations)."""
+    sol = optimize.root(
+        f,
+        np.asarray(x0, dtype=float),
+        jac=jac,
+        method="lm",
+        options={"xtol": 1e-15, "ftol": 1e-15, "maxiter": max_iter},
+    )
+    return sol.x, float(np.linalg.norm(f(sol.x))), int(getattr(sol, "njev", 0) or sol.nfev)
 
 
 def rigid_reference(inertia: np.ndarray, omega: float) -> dict:
@@ -282,8 +272,9 @@ def format_report(out: dict) -> str:
         + ", ".join(f"{w:.6g}" for w in out["boom_modal_omega_rad_s"])
         + " rad/s",
         "",
-        f"equilibrium: Newton (least squares) from the rigid one, {eq['newton_iterations']} "
-        f"iterations, |f| = {eq['initial_residual_norm']:.3e} → {eq['residual_norm']:.3e}",
+        "equilibrium: Newton–Levenberg–Marquardt (SciPy) from the rigid one, "
+        f"{eq['newton_iterations']} Jacobian evaluations, "
+        f"|f| = {eq['initial_residual_norm']:.3e} → {eq['residual_norm']:.3e}",
         "  θ = ("
         + ", ".join(f"{st[k]:.3e}" for k in ("theta1", "theta2", "theta3"))
         + ") rad, ω = ("
