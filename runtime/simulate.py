@@ -17,7 +17,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-from . import outputs, shadow
+from . import cfunc, outputs, shadow
 from .model import GeneratedModel, ModelError, load_model, ode_function
 from .params import Resolved, euler_from_dcm, quaternion_from_dcm, resolve
 from .rk4gill import integrate as rk4gill_integrate
@@ -223,11 +223,18 @@ def integrate_rk4gill(
     """The report's Runge–Kutta–Gill with step doubling, landing on the shadow switches."""
     run = res.scenario["run"]
     pvec = res.vector(model.parameters)
-    f = model["f"]
     switches = [t for a, b in intervals for t in (a, b) if t_out[0] < t < t_out[-1]]
+    cf = cfunc.compiled_function(model, "f")  # the compiled C through ctypes, if compiled
+    if cf is not None:
 
-    def rhs(t, y):
-        return np.array(f(y, t, pvec, _nu(res, intervals, t))).ravel()
+        def rhs(t, y):
+            return cf(y, t, pvec, _nu(res, intervals, t))
+
+    else:
+        f = model["f"]
+
+        def rhs(t, y):
+            return np.array(f(y, t, pvec, _nu(res, intervals, t))).ravel()
 
     rows: list[tuple[float, np.ndarray]] = []
     stopped = {"reason": None}
