@@ -88,7 +88,7 @@ def _segments(res: Resolved, t_end: float) -> tuple[list[float], list[tuple[floa
         # Found past t_end, so that a run ending in shadow does not see a clipped "exit" there.
         horizon = t_end + res.orbital_period_s
         intervals = shadow.shadow_intervals(res.geometry, 0.0, horizon)
-        switches = list(shadow.switch_times(res.geometry, 0.0, t_end))
+        switches = [t for iv in intervals for t in iv if 0.0 < t < t_end]
     else:
         intervals, switches = [], []
     chunk = CHUNK_ORBITS * res.orbital_period_s
