@@ -8,6 +8,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 import pytest
+from _states import random_state
 
 from lzeebe.runtime import cfunc, outputs
 from lzeebe.runtime import simulate as sim
@@ -46,18 +47,6 @@ def pvec():
 @pytest.fixture
 def no_plots(monkeypatch):
     monkeypatch.setattr(outputs, "plot_run", lambda *a, **k: [])
-
-
-def random_state(form: str, rng: np.random.Generator) -> np.ndarray:
-    p = rng.normal(0.0, 1e-2, 6)
-    omega = rng.normal(0.0, 1e-2, 3)
-    q = rng.normal(0.0, 0.2, 6)
-    if form == "quaternion":
-        e = rng.normal(size=4)
-        att = e / np.linalg.norm(e)
-    else:
-        att = np.array([rng.uniform(-1.4, 1.4), rng.uniform(-np.pi, np.pi), rng.uniform(-3, 3)])
-    return np.concatenate([p, omega, q, att])
 
 
 def inputs_for(model, key, x, t, p, nu):

@@ -7,6 +7,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 import pytest
+from _states import random_state
 
 from lzeebe.manifest import GENERATED_DIR
 from lzeebe.runtime.model import FORMS, ModelError, load_model, ode_function
@@ -35,25 +36,6 @@ def pvec_by_form():
 @pytest.fixture(scope="module")
 def serialized():
     return {form: load_model(3, form, backend="serialized") for form in FORMS}
-
-
-def random_state(form: str, rng: np.random.Generator) -> np.ndarray:
-    """A state of moderate size: rates of a slow tumble, deflections of tens of centimetres."""
-    p = rng.normal(0.0, 1e-2, 6)
-    omega = rng.normal(0.0, 1e-2, 3)
-    q = rng.normal(0.0, 0.2, 6)
-    if form == "quaternion":
-        e = rng.normal(size=4)
-        att = e / np.linalg.norm(e)
-    else:
-        att = np.array(
-            [
-                rng.uniform(-np.radians(80), np.radians(80)),
-                rng.uniform(-np.pi, np.pi),
-                rng.uniform(-np.pi, np.pi),
-            ]
-        )
-    return np.concatenate([p, omega, q, att])
 
 
 def copy_generated(tmp_path: Path) -> Path:
