@@ -15,7 +15,7 @@ import sympy as sp
 
 from . import energy, forces, frames, lagrange
 from .booms import boom_tip_position
-from .model import ModelDescription
+from .symbols import ModelDescription
 
 
 @dataclass

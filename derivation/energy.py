@@ -1,6 +1,6 @@
 """Inertia, kinetic energy, potential energy and Rayleigh's function, Eqs. (15)–(39), (80)–(88).
 
-Each function takes the model's symbols (:class:`~lzeebe.derivation.model.ModelSymbols`) and
+Each function takes the model's symbols (:class:`~lzeebe.derivation.symbols.ModelSymbols`) and
 returns SymPy objects. Vectors are body components; ω is the inertial angular velocity.
 """
 

@@ -24,7 +24,7 @@ from lzeebe.manifest import GENERATED_DIR, MANIFEST_NAME, derivation_hash, dumps
 from .audit import audit_steps, render_markdown
 from .codegen import CORE, FUNCTION_DOCS, build_functions
 from .derive import derive
-from .model import ATTITUDE_FORMS, ModelDescription, parameter_doc
+from .symbols import ATTITUDE_FORMS, ModelDescription, parameter_doc
 
 MODELS = (ModelDescription(n_booms=3), ModelDescription(n_booms=4))
 

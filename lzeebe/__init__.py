@@ -1,8 +1,101 @@
 """lzeebe: symbolic-to-numeric equations of motion for the LZEEBE flexible spacecraft.
 
+The public API is the names below; every module under ``lzeebe.runtime`` and
+``lzeebe.derivation`` is private and may change. A run, in memory::
+
+    import lzeebe
+
+    sc = lzeebe.load_scenario("case2b", ["run.orbits=2"])    # a file, a shipped name, a dict
+    run = lzeebe.simulate(sc)                                 # integrates; nothing written
+    run.table                                                 # pandas, trajectory.csv columns
+    run.summary["max_tip_deflection_m"]
+    run.save("runs/case2b")                                   # the files `lzeebe simulate` writes
+
+    lin = lzeebe.linearize(sc)                                # modes about the equilibrium
+    model = lzeebe.load_model(3, "quaternion")                # the generated f, ∂f/∂x, …
+
+The stages, for those who want them one at a time: Scenario → :class:`Spacecraft` (resolved
+parameters and boom modes) → :class:`SunlitSchedule` (shadow intervals, ν(t), segment ends) →
+an integrator (:class:`Cvodes`, :class:`RK4Gill`) → :class:`Integration` (states) → the table,
+the summary and the files of :class:`Run`.
+
 Layers (one way only):
   lzeebe.derivation  SymPy: energies -> Lagrange's equations -> CasADi functions in generated/
   lzeebe.runtime     NumPy/CasADi: runs on what generated/ holds; never imports SymPy or derivation
 """
 
+from lzeebe.manifest import Manifest, ManifestError
+from lzeebe.runtime.attitude import euler_from_dcm, quaternion_from_dcm
+from lzeebe.runtime.cvodes import Cvodes
+from lzeebe.runtime.initial import initial_state
+from lzeebe.runtime.integrators import Integration, Integrator, RK4Gill
+from lzeebe.runtime.layout import StateLayout
+from lzeebe.runtime.linearize import Linearization, Mode, linearize
+from lzeebe.runtime.loader import Model, ModelError, load_model
+from lzeebe.runtime.modes import BoomMode, boom_mode
+from lzeebe.runtime.outputs import read_trajectory_csv
+from lzeebe.runtime.run import OutputError, Run, simulate
+from lzeebe.runtime.scenario import (
+    ScenarioError,
+    load_scenario,
+    scenario_path,
+    schema_markdown,
+    shipped_scenarios,
+)
+from lzeebe.runtime.schedule import SunlitSchedule
+from lzeebe.runtime.sections import Scenario
+from lzeebe.runtime.spacecraft import Spacecraft
+from lzeebe.runtime.trajectory import trajectory_columns
+
 __version__ = "0.1.0"
+
+__all__ = [
+    "BoomMode",
+    "Cvodes",
+    "Integration",
+    "Integrator",
+    "Linearization",
+    "Manifest",
+    "ManifestError",
+    "Mode",
+    "Model",
+    "ModelError",
+    "OutputError",
+    "RK4Gill",
+    "Run",
+    "Scenario",
+    "ScenarioError",
+    "Spacecraft",
+    "StateLayout",
+    "SunlitSchedule",
+    "boom_mode",
+    "derive",
+    "euler_from_dcm",
+    "initial_state",
+    "linearize",
+    "load_model",
+    "load_scenario",
+    "quaternion_from_dcm",
+    "read_trajectory_csv",
+    "scenario_path",
+    "schema_markdown",
+    "shipped_scenarios",
+    "simulate",
+    "trajectory_columns",
+]
+
+
+def derive(n_booms: int = 3, **effects):
+    """Derive the equations of motion of ``n_booms`` booms with SymPy (seconds to a minute) and
+    return the derivation: its steps by name (``d["A_dyn"]``, ``d["N_star"]``, …) and its
+    symbols (``d.symbols``). ``effects``: gravity_gradient, radiation, damping,
+    axial_stiffening (all True by default). Imports SymPy; nothing else in lzeebe does.
+
+    >>> d = lzeebe.derive(3)
+    >>> d.symbols.parameters[:3]
+    [Omega, n_E, psi0]
+    """
+    from lzeebe.derivation.derive import derive as derive_model
+    from lzeebe.derivation.symbols import ModelDescription
+
+    return derive_model(ModelDescription(n_booms=n_booms, **effects))

@@ -1,4 +1,6 @@
-"""The ``lzeebe`` command: derive, simulate, linearize.
+"""The ``lzeebe`` command: derive, simulate, linearize. It parses the command line and calls the
+public API (``lzeebe.load_scenario``, ``lzeebe.simulate``, ``lzeebe.linearize``); a user's
+mistake is one message on stderr and exit status 2, never a traceback.
 
 ``simulate`` and ``linearize`` run on what generated/ holds and never import SymPy; ``derive``
 loads the derivation only when asked.
@@ -7,13 +9,22 @@ loads the derivation only when asked.
 from __future__ import annotations
 
 import argparse
+import json
 import sys
+from pathlib import Path
 
 
 def _derive(args) -> int:
     from lzeebe.derivation import generate
-    from lzeebe.manifest import GENERATED_DIR
+    from lzeebe.manifest import GENERATED_DIR, REPO_ROOT
 
+    if REPO_ROOT is None and not args.check:
+        print(
+            "lzeebe derive: this is an installed lzeebe; regenerate the models in a source "
+            "checkout (git clone, then `make derive`)",
+            file=sys.stderr,
+        )
+        return 2
     if args.check:
         problems = generate.check(GENERATED_DIR)
         if problems:
@@ -33,7 +44,7 @@ def _derive(args) -> int:
         return 0
     models = None
     if args.booms:
-        from lzeebe.derivation.model import ModelDescription
+        from lzeebe.derivation.symbols import ModelDescription
 
         models = generate.models_in(GENERATED_DIR) + tuple(
             ModelDescription(n_booms=n) for n in args.booms
@@ -44,16 +55,58 @@ def _derive(args) -> int:
     return 0
 
 
-def _simulate(args) -> int:
-    from lzeebe.runtime.simulate import run_command
+def _user_errors():
+    import lzeebe
 
-    return run_command(args)
+    return (lzeebe.ScenarioError, lzeebe.ModelError, lzeebe.OutputError)
+
+
+def _simulate(args) -> int:
+    import lzeebe
+
+    overrides = list(args.set)
+    if args.orbits is not None:
+        overrides.append(f"run.orbits={args.orbits}")
+    try:
+        sc = lzeebe.load_scenario(args.scenario, overrides)
+        out = Path(args.out) if args.out else Path("runs") / sc.name
+        run = lzeebe.simulate(sc, out=out, progress=not args.quiet, quiet=args.quiet)
+    except _user_errors() as exc:
+        print(f"lzeebe simulate: {exc}", file=sys.stderr)
+        return 2
+    s = run.summary
+    if not args.quiet:
+        state = "finished" if s["finished"] else f"stopped: {s['stopped_reason']}"
+        print(
+            f"{sc.name}: {state}; t = {s['t_end_s']:.1f} s "
+            f"({s['orbits_completed']:.2f} orbits), integration "
+            f"{s['integration_wall_s']:.2f} s, {s['steps']} steps; "
+            f"max tip deflection {s['max_tip_deflection_m']:.3g} m; wrote {out}/"
+        )
+    return 0 if s["finished"] else 1
 
 
 def _linearize(args) -> int:
-    from lzeebe.runtime.linearize import run_command
+    import lzeebe
+    from lzeebe.runtime.linearize import strict_json
 
-    return run_command(args)
+    try:
+        lin = lzeebe.linearize(lzeebe.load_scenario(args.scenario, list(args.set or [])))
+    except _user_errors() as exc:
+        print(f"lzeebe linearize: {exc}", file=sys.stderr)
+        return 2
+    print(lin.report())
+    if args.json:
+        path = Path(args.json)
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            text = json.dumps(strict_json(lin.to_dict()), indent=2, allow_nan=False)
+            path.write_text(text + "\n", encoding="utf-8")
+        except OSError as exc:
+            print(f"lzeebe linearize: cannot write {path}: {exc}", file=sys.stderr)
+            return 2
+        print(f"wrote {path}")
+    return 0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -74,8 +127,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="also generate the model for N booms (generated/boomsN)",
     )
     d.set_defaults(func=_derive)
+    scenario_help = "scenario TOML file, or the name of a shipped one (case1, case2a, case2b, …)"
     s = sub.add_parser("simulate", help="integrate a scenario")
-    s.add_argument("scenario", help="scenario TOML file")
+    s.add_argument("scenario", help=scenario_help)
     s.add_argument("--out", help="output folder (default runs/<name>)")
     s.add_argument("--orbits", type=float, help="override run.orbits")
     s.add_argument(
@@ -88,7 +142,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--quiet", action="store_true", help="no progress bar, no chatter")
     s.set_defaults(func=_simulate)
     lin = sub.add_parser("linearize", help="frequencies about the gravity-gradient equilibrium")
-    lin.add_argument("scenario", help="scenario TOML file")
+    lin.add_argument("scenario", help=scenario_help)
     lin.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE")
     lin.add_argument("--json", help="also write the result to this JSON file")
     lin.set_defaults(func=_linearize)

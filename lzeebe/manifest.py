@@ -1,19 +1,40 @@
-"""What both layers agree on about generated/: where it is, and how its hashes are taken.
+"""What both layers agree on about generated/: where it is, what its manifest says, and how its
+hashes are taken.
 
 Imported by the derivation (which writes the manifest) and by the runtime (which checks it);
 it imports neither SymPy nor CasADi.
+
+Where things are: in a source checkout the folders ``derivation/``, ``generated/`` and
+``scenarios/`` sit beside the ``lzeebe/`` package; in an installed wheel they are inside it
+(``lzeebe/derivation``, ``lzeebe/generated``, ``lzeebe/scenarios``). :func:`_locate` looks in both.
 """
 
 from __future__ import annotations
 
+import ast
 import hashlib
+import io
 import json
+import tokenize
+from dataclasses import dataclass
 from pathlib import Path
+from types import MappingProxyType
 
-REPO_ROOT = Path(__file__).resolve().parent.parent
-GENERATED_DIR = REPO_ROOT / "generated"
-DERIVATION_DIR = REPO_ROOT / "derivation"
+PACKAGE_DIR = Path(__file__).resolve().parent
 MANIFEST_NAME = "manifest.json"
+
+
+def _locate(name: str) -> Path:
+    """``lzeebe/<name>`` (installed wheel) if it exists, else ``<checkout>/<name>``."""
+    inside = PACKAGE_DIR / name
+    return inside if inside.is_dir() else PACKAGE_DIR.parent / name
+
+
+GENERATED_DIR = _locate("generated")
+DERIVATION_DIR = _locate("derivation")
+SCENARIOS_DIR = _locate("scenarios")
+#: The source checkout's root, or None in an installed package (nothing to regenerate into).
+REPO_ROOT = PACKAGE_DIR.parent if (PACKAGE_DIR.parent / "pyproject.toml").is_file() else None
 
 
 def sha256_bytes(data: bytes) -> str:
@@ -29,17 +50,168 @@ def sha256_file(path: Path) -> str:
 AUDIT_ONLY = ("audit.py", "report_forms.py")
 
 
+def _docstring_lines(tree: ast.AST) -> set[int]:
+    """Line numbers covered by the docstrings of the module, its classes and functions."""
+    lines: set[int] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Module | ast.ClassDef | ast.FunctionDef | ast.AsyncFunctionDef):
+            body = node.body
+            if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant):
+                if isinstance(body[0].value.value, str):
+                    lines.update(range(body[0].lineno, body[0].end_lineno + 1))
+    return lines
+
+
+def code_tokens(source: str) -> list[str]:
+    """The tokens of a Python source that determine what it computes: comments, docstrings,
+    blank lines and the layout of continuation lines are dropped; indentation is kept as
+    INDENT/DEDENT markers. Two sources that differ only in comments or docstrings give the same
+    list; any change to code (a name, a number, an operator) gives another."""
+    doc_lines = _docstring_lines(ast.parse(source))
+    out = []
+    for tok in tokenize.generate_tokens(io.StringIO(source).readline):
+        if tok.type in (tokenize.COMMENT, tokenize.NL, tokenize.ENDMARKER):
+            continue
+        if tok.type == tokenize.STRING and tok.start[0] in doc_lines:
+            continue
+        if tok.type == tokenize.NEWLINE:
+            if out and out[-1] != "\n":
+                out.append("\n")
+            continue
+        if tok.type in (tokenize.INDENT, tokenize.DEDENT):
+            out.append(tokenize.tok_name[tok.type])
+            continue
+        out.append(tok.string)
+    return out
+
+
 def derivation_hash(model: dict, derivation_dir: Path = DERIVATION_DIR) -> str:
-    """Hash of the derivation's inputs (the model description) and of the code that makes the
-    equations and the generated functions (derivation/*.py but the audit-only modules)."""
+    """Hash of the derivation's inputs (the model description) and of the *code* that makes the
+    equations and the generated functions (derivation/*.py but the audit-only modules), read as
+    :func:`code_tokens`: editing a comment or a docstring does not change it."""
     h = hashlib.sha256(json.dumps(model, sort_keys=True).encode())
     for src in sorted(Path(derivation_dir).glob("*.py")):
         if src.name in AUDIT_ONLY:
             continue
-        h.update(src.name.encode() + b"\0" + src.read_bytes() + b"\0")
+        tokens = "\0".join(code_tokens(src.read_text(encoding="utf-8")))
+        h.update(src.name.encode() + b"\0" + tokens.encode() + b"\0")
     return h.hexdigest()
 
 
 def dumps(obj) -> str:
     """The one JSON layout of generated files (stable key order, for byte-identical output)."""
     return json.dumps(obj, indent=2, sort_keys=True, ensure_ascii=False) + "\n"
+
+
+# --------------------------------------------------------------------------------------------
+# The manifest as an object
+# --------------------------------------------------------------------------------------------
+
+
+class ManifestError(Exception):
+    """A manifest.json that is missing or unreadable; the message says how to fix it."""
+
+
+@dataclass(frozen=True)
+class FunctionEntry:
+    """One generated function: its CasADi name, files and signature."""
+
+    key: str  # "f", "jac_f_x", ...
+    name: str  # the CasADi/C symbol, e.g. "booms3_quaternion_f"
+    file: str  # serialized function, relative to the model folder
+    library: str  # "core" or "extra": which C source holds it
+    inputs: tuple[str, ...]
+    outputs: tuple[str, ...]
+    doc: str
+    instructions: int
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One entry of the parameter vector p."""
+
+    name: str
+    unit: str
+    meaning: str
+
+
+@dataclass(frozen=True)
+class FormEntry:
+    """An attitude form: its state order and its functions."""
+
+    states: tuple[str, ...]
+    functions: MappingProxyType  # key → FunctionEntry
+
+
+@dataclass(frozen=True)
+class Manifest:
+    """generated/boomsN/manifest.json, read once: what the derivation wrote beside the files."""
+
+    folder: Path
+    model: MappingProxyType  # the ModelDescription as a dict (n_booms, modes_per_boom, effects)
+    derivation_hash: str
+    versions: MappingProxyType  # {"casadi": ..., "sympy": ...}
+    parameters: tuple[Parameter, ...]
+    forms: MappingProxyType  # form → FormEntry
+    c_sources: MappingProxyType  # library → C file name
+    files: MappingProxyType  # file name → sha256
+    digest: str  # sha256 of manifest.json's bytes (names the compiled-library cache)
+
+    @property
+    def n_booms(self) -> int | None:
+        return self.model.get("n_booms")
+
+    @property
+    def parameter_names(self) -> tuple[str, ...]:
+        return tuple(p.name for p in self.parameters)
+
+    @classmethod
+    def read(cls, folder: Path) -> Manifest:
+        """Read ``folder/manifest.json``; ManifestError if it is missing or not a manifest."""
+        folder = Path(folder)
+        path = folder / MANIFEST_NAME
+        if not path.exists():
+            raise ManifestError(f"{path}: missing. Run `lzeebe derive` to regenerate generated/.")
+        raw = path.read_bytes()
+        try:
+            data = json.loads(raw)
+            forms = {
+                form: FormEntry(
+                    tuple(entry["states"]),
+                    MappingProxyType(
+                        {
+                            key: FunctionEntry(
+                                key=key,
+                                name=f["name"],
+                                file=f["file"],
+                                library=f["library"],
+                                inputs=tuple(f["inputs"]),
+                                outputs=tuple(f["outputs"]),
+                                doc=f.get("doc", ""),
+                                instructions=int(f.get("instructions", 0)),
+                            )
+                            for key, f in entry["functions"].items()
+                        }
+                    ),
+                )
+                for form, entry in data["forms"].items()
+            }
+            return cls(
+                folder=folder,
+                model=MappingProxyType(dict(data.get("model", {}))),
+                derivation_hash=data.get("derivation_hash", ""),
+                versions=MappingProxyType(dict(data.get("versions", {}))),
+                parameters=tuple(
+                    Parameter(p["name"], p["unit"], p["meaning"]) for p in data["parameters"]
+                ),
+                forms=MappingProxyType(forms),
+                c_sources=MappingProxyType(dict(data["c_sources"])),
+                files=MappingProxyType(dict(data.get("files", {}))),
+                digest=sha256_bytes(raw),
+            )
+        except json.JSONDecodeError as exc:
+            raise ManifestError(f"{path}: not valid JSON ({exc}). Run `lzeebe derive`.") from None
+        except (KeyError, TypeError) as exc:
+            raise ManifestError(
+                f"{path}: not a manifest this runtime reads (no {exc}). Run `lzeebe derive`."
+            ) from None

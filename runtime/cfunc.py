@@ -37,10 +37,6 @@ from pathlib import Path
 
 import numpy as np
 
-from lzeebe.manifest import MANIFEST_NAME, sha256_bytes
-
-from .model import _cache_root
-
 __all__ = ["CFunction", "compiled_function", "library_path"]
 
 _DBL = ctypes.c_double
@@ -241,31 +237,24 @@ class CFunction:
         return f"CFunction({self.name!r}, {self.so_path})"
 
 
-def library_path(model, key) -> Path:
-    """Where :func:`lzeebe.runtime.model.load_model` keeps the compiled library of ``key``."""
-    entries = model.manifest["forms"][model.form]["functions"]
-    src = model.manifest["c_sources"][entries[key]["library"]]
-    tag = sha256_bytes((Path(model.folder) / MANIFEST_NAME).read_bytes())[:16]
-    return _cache_root() / tag / (Path(src).stem + ".so")
+def library_path(model, key) -> Path | None:
+    """The compiled library that holds ``key`` of ``model`` (None unless the backend is
+    compiled); an unknown ``key`` is a KeyError."""
+    entry = model.manifest.forms[model.form].functions[key]
+    return model.libraries.get(entry.library)
 
 
 def compiled_function(model, key) -> CFunction | None:
     """The generated function ``key`` of ``model`` as a :class:`CFunction`, or None when the model
-    is not compiled (``model.backend != "compiled"``) or its library cannot be found or loaded.
+    is not compiled (``model.backend != "compiled"``) or its library cannot be loaded.
 
     An unknown ``key`` is a KeyError (as ``model[key]`` would be).
     """
-    if model.backend != "compiled":
-        return None
-    entries = model.manifest["forms"][model.form]["functions"]
-    name = entries[key]["name"]
-    try:
-        so = library_path(model, key)
-    except (OSError, KeyError):
-        return None
-    if not so.is_file():
+    entry = model.manifest.forms[model.form].functions[key]
+    so = library_path(model, key)
+    if so is None or not Path(so).is_file():
         return None
     try:
-        return CFunction(so, name)
+        return CFunction(so, entry.name)
     except (OSError, AttributeError):  # not loadable, or not the library it should be
         return None

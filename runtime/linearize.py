@@ -23,19 +23,19 @@ Never imports SymPy or the derivation.
 
 from __future__ import annotations
 
-import json
+import copy
 import math
-import sys
-from pathlib import Path
+from dataclasses import dataclass
+from types import MappingProxyType
 
 import numpy as np
 from scipy import optimize
 
-from .model import ModelError, load_model
-from .params import resolve
-from .scenario import ScenarioError, load_scenario
+from .loader import load_model
+from .sections import Scenario
+from .spacecraft import Spacecraft
 
-__all__ = ["equilibrium", "linearize", "run_command", "rigid_reference"]
+__all__ = ["Linearization", "Mode", "equilibrium", "linearize", "rigid_reference"]
 
 ZERO_TOL = 1e-4  # |λ| below ZERO_TOL·Ω is "near zero" (a period above 10⁴ orbits)
 SHARE_MIN = 0.2  # a group with at least this share of the mode joins its label
@@ -114,7 +114,7 @@ def _phase(z: complex) -> float:
     return 180.0 if abs(abs(ph) - 180.0) < 1e-6 else ph
 
 
-def _shape(vec: np.ndarray, states: list[str], weights: np.ndarray, cfg: np.ndarray) -> dict:
+def _mode_shape(vec: np.ndarray, states: list[str], weights: np.ndarray, cfg: np.ndarray) -> dict:
     """Shares of the groups and the normalized mass-weighted configuration part of a mode."""
     c = vec[cfg] * weights
     big = int(np.argmax(np.abs(c)))
@@ -140,19 +140,98 @@ def _shape(vec: np.ndarray, states: list[str], weights: np.ndarray, cfg: np.ndar
     return {"label": label, "shares": shares, "shape": shape}
 
 
-def linearize(scenario: dict) -> dict:
-    """Equilibrium, eigenvalues, modes and the rigid reference of a resolved scenario."""
-    res = resolve(scenario)
-    n = len(scenario["booms"])
+@dataclass(frozen=True)
+class Mode:
+    """One oscillatory mode about the equilibrium."""
+
+    omega_rad_s: float
+    period_s: float
+    period_orbits: float
+    damping_ratio: float
+    eigenvalue: complex
+    label: str  # the groups that dominate it, e.g. "pitch" or "boom in-plane"
+    shares: MappingProxyType  # group → share of the mass-weighted configuration part
+    shape: MappingProxyType  # coordinate → (amplitude, phase in degrees), dominant = 1∠0°
+
+
+@dataclass(frozen=True, eq=False)
+class Linearization:
+    """Small motion about the planar gravity-gradient equilibrium (what ``lzeebe linearize``
+    prints, as data).
+
+    >>> lin = lzeebe.linearize(lzeebe.load_scenario("case2a"))
+    >>> [round(m.period_orbits, 3) for m in lin.modes][:2]
+    >>> print(lin.report())              # the text `lzeebe linearize` prints
+    >>> lin.to_dict()                    # the JSON of `lzeebe linearize --json`
+    """
+
+    scenario: str
+    orbital_rate_rad_s: float
+    states: tuple[str, ...]  # the Euler-form state order
+    equilibrium: np.ndarray  # x at the equilibrium, in ``states`` order
+    jacobian: np.ndarray  # ∂f/∂x there (ν = 0, t = 0)
+    eigenvalues: np.ndarray  # complex, sorted by modulus
+    modes: tuple[Mode, ...]  # oscillatory, by frequency
+    data: MappingProxyType  # everything, as the JSON of `lzeebe linearize --json`
+
+    @property
+    def frequencies_rad_s(self) -> np.ndarray:
+        return np.array([m.omega_rad_s for m in self.modes])
+
+    def to_dict(self) -> dict:
+        """The result as plain data (NaN kept; ``lzeebe linearize --json`` writes it strict)."""
+        return copy.deepcopy(dict(self.data))
+
+    def report(self) -> str:
+        """The text ``lzeebe linearize`` prints."""
+        return format_report(self.data)
+
+
+def linearize(scenario: Scenario) -> Linearization:
+    """Equilibrium, eigenvalues, modes and the rigid reference of a scenario.
+
+    The equilibrium is θ = 0, ω = (0, 0, Ω), p = 0, with the booms at their static deflection,
+    found by Levenberg–Marquardt on f(x) = 0 of the generated Euler-form model; the motion is the
+    eigen-decomposition of the generated ∂f/∂x there, with the radiation off (ν = 0, t = 0).
+    Raises ModelError when no generated model fits.
+    """
+    data, xeq, a, lam, states = _linearization(scenario)
+    modes = tuple(
+        Mode(
+            m["omega_rad_s"],
+            m["period_s"],
+            m["period_orbits"],
+            m["damping_ratio"],
+            complex(*m["eigenvalue"]),
+            m["label"],
+            MappingProxyType(dict(m["shares"])),
+            MappingProxyType({k: tuple(v) for k, v in m["shape"].items()}),
+        )
+        for m in data["modes"]
+    )
+    return Linearization(
+        scenario.name,
+        data["orbital_rate_rad_s"],
+        tuple(states),
+        xeq,
+        a,
+        np.array(sorted(lam, key=abs)),
+        modes,
+        MappingProxyType(data),
+    )
+
+
+def _linearization(scenario: Scenario):
+    """The JSON-able result, the equilibrium, the Jacobian, its eigenvalues and the states."""
+    craft = Spacecraft.from_scenario(scenario)
+    n = scenario.n_booms
     model = load_model(n, "euler", keys=["f", "jac_f_x", "inertia"])
-    try:
-        pvec = res.vector(model.parameters)
-    except KeyError as exc:
-        raise ModelError(exc.args[0]) from None
+    pvec = craft.parameter_vector(model.parameters)
     states = model.states
-    nx, nq = model.nx, 2 * n
-    omega = res.orbital_rate_rad_s
-    orbit_s = res.orbital_period_s
+    lay = model.layout
+    nq = lay.n_q
+    omega = craft.orbital_rate_rad_s
+    orbit_s = craft.orbital_period_s
 
     def f(x):
         return np.array(model.call("f", x, 0.0, pvec, 0.0), dtype=float).ravel()
@@ -160,25 +239,24 @@ def linearize(scenario: dict) -> dict:
     def jac(x):
         return np.array(model.call("jac_f_x", x, 0.0, pvec, 0.0), dtype=float)
 
-    x0 = np.zeros(nx)
-    x0[nq + 2] = omega  # ω = (0, 0, Ω); p = q = θ = 0
+    x0 = lay.assemble(np.zeros(nq), [0.0, 0.0, omega], np.zeros(nq), np.zeros(3))
     xeq, resid, iters = equilibrium(f, jac, x0)
     a = jac(xeq)
     lam, vecs = np.linalg.eig(a)
 
     inertia_eq = np.array(model.call("inertia", xeq, pvec), dtype=float)
     x_rigid = xeq.copy()
-    x_rigid[nq + 3 : 2 * nq + 3] = 0.0
+    x_rigid[lay.q] = 0.0
     inertia0 = np.array(model.call("inertia", x_rigid, pvec), dtype=float)
     rigid = rigid_reference(inertia0, omega)
     deformed = rigid_reference(inertia_eq, omega)
 
-    cfg = np.r_[nq + 3 : 2 * nq + 3, 2 * nq + 3 : nx]  # q1..q2n, θ1..θ3
+    cfg = np.r_[lay.q, lay.attitude]  # q1..q2n, θ1..θ3 (the configuration coordinates)
     weights = np.r_[np.ones(nq), np.sqrt(np.abs(np.diag(inertia_eq)))]
     modes, other = [], []
     for k in np.argsort(np.abs(lam.imag) + 1e-30 * np.abs(lam.real)):
         lk = complex(lam[k])
-        info = _shape(vecs[:, k], states, weights, cfg)
+        info = _mode_shape(vecs[:, k], states, weights, cfg)
         if abs(lk) < ZERO_TOL * omega:
             other.append({"kind": "near-zero", "eigenvalue": [lk.real, lk.imag], **info})
         elif abs(lk.imag) <= 1e-9 * abs(lk):
@@ -198,19 +276,19 @@ def linearize(scenario: dict) -> dict:
             )
 
     comparison = _compare(rigid, modes, other)
-    return {
-        "scenario": scenario["name"],
+    data = {
+        "scenario": scenario.name,
         "note": NOTE,
         "orbital_rate_rad_s": omega,
         "orbital_period_s": orbit_s,
-        "boom_modal_omega_rad_s": [m.omega_rad_s for m in res.modes],
+        "boom_modal_omega_rad_s": [m.omega_rad_s for m in craft.modes],
         "equilibrium": {
             "state": dict(zip(states, xeq.tolist(), strict=True)),
             "residual_norm": resid,
             "initial_residual_norm": float(np.linalg.norm(f(x0))),
             "newton_iterations": iters,
             "tip_deflection_m": [
-                float(xeq[nq + 3 + k] * res.modes[k // 2].phi_tip) for k in range(nq)
+                float(qk * craft.modes[k // 2].phi_tip) for k, qk in enumerate(xeq[lay.q])
             ],
             "inertia_kg_m2": inertia_eq.tolist(),
         },
@@ -225,6 +303,7 @@ def linearize(scenario: dict) -> dict:
         },
         "comparison": comparison,
     }
+    return data, xeq, a, lam, states
 
 
 def _compare(rigid: dict, modes: list[dict], other: list[dict]) -> list[dict]:
@@ -341,34 +420,12 @@ def _shape_text(shape: dict) -> str:
     return ", ".join(parts)
 
 
-def _finite(obj):
+def strict_json(obj):
     """The result with NaN and ±inf as null, so that the JSON is strict."""
     if isinstance(obj, dict):
-        return {k: _finite(v) for k, v in obj.items()}
+        return {k: strict_json(v) for k, v in obj.items()}
     if isinstance(obj, list | tuple):
-        return [_finite(v) for v in obj]
+        return [strict_json(v) for v in obj]
     if isinstance(obj, float) and not math.isfinite(obj):
         return None
     return obj
-
-
-def run_command(args) -> int:
-    """The CLI entry: a user's mistake is a message on stderr and exit code 2, no traceback."""
-    try:
-        scenario = load_scenario(args.scenario, list(getattr(args, "set", None) or []))
-        out = linearize(scenario)
-    except (ScenarioError, ModelError) as exc:
-        print(f"lzeebe linearize: {exc}", file=sys.stderr)
-        return 2
-    print(format_report(out))
-    if getattr(args, "json", None):
-        path = Path(args.json)
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            text = json.dumps(_finite(out), indent=2, allow_nan=False)
-            path.write_text(text + "\n", encoding="utf-8")
-        except OSError as exc:
-            print(f"lzeebe linearize: cannot write {path}: {exc}", file=sys.stderr)
-            return 2
-        print(f"wrote {path}")
-    return 0

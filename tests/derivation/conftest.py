@@ -1,7 +1,7 @@
 import pytest
 
 from lzeebe.derivation.derive import derive
-from lzeebe.derivation.model import ModelDescription
+from lzeebe.derivation.symbols import ModelDescription
 
 
 @pytest.fixture(scope="session")

@@ -26,7 +26,7 @@ def test_elastic_momentum_equals_eq38_and_not_the_scan(d3):
 
 def test_inertia_would_catch_a_wrong_sign():
     """The comparison has teeth: flipping one product of inertia is detected."""
-    from lzeebe.derivation.model import ModelDescription
+    from lzeebe.derivation.symbols import ModelDescription
 
     s = ModelDescription(3).symbols
     wrong = report_forms.inertia_37(s)

@@ -5,7 +5,7 @@ import shutil
 import pytest
 
 from lzeebe.derivation import generate
-from lzeebe.derivation.model import ModelDescription
+from lzeebe.derivation.symbols import ModelDescription
 from lzeebe.manifest import GENERATED_DIR
 
 THREE = (ModelDescription(n_booms=3),)

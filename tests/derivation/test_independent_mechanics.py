@@ -195,7 +195,7 @@ def kane_numeric(n: int, hub: str = "rigid", mutation: str | None = None):
 @cache
 def project_numeric(n: int):
     from lzeebe.derivation.derive import derive
-    from lzeebe.derivation.model import ModelDescription
+    from lzeebe.derivation.symbols import ModelDescription
 
     d = derive(ModelDescription(n_booms=n))
     a_dyn = d["A_dyn"]

@@ -13,9 +13,9 @@ from _states import random_state
 from lzeebe.runtime import cfunc, outputs
 from lzeebe.runtime import simulate as sim
 from lzeebe.runtime.cfunc import CFunction, compiled_function, library_path
-from lzeebe.runtime.model import FORMS, load_model
-from lzeebe.runtime.params import resolve
+from lzeebe.runtime.loader import FORMS, load_model
 from lzeebe.runtime.scenario import load_scenario
+from lzeebe.runtime.spacecraft import resolve
 
 REPO = Path(__file__).resolve().parents[2]
 SCENARIOS = REPO / "scenarios"

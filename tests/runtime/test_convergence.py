@@ -13,9 +13,9 @@ import pytest
 
 from lzeebe.runtime import rk4gill, shadow
 from lzeebe.runtime import simulate as sim
-from lzeebe.runtime.model import load_model
-from lzeebe.runtime.params import resolve
+from lzeebe.runtime.loader import load_model
 from lzeebe.runtime.scenario import load_scenario
+from lzeebe.runtime.spacecraft import resolve
 
 ROOT = Path(__file__).resolve().parents[2]
 CASE2B = ROOT / "scenarios" / "case2b.toml"

@@ -1,4 +1,4 @@
-"""Tests for lzeebe.runtime.model: the manifest checks, the two backends, the ODE for CVODES."""
+"""Tests for lzeebe.runtime.loader: the manifest checks, the two backends, the ODE for CVODES."""
 
 import json
 import shutil
@@ -10,9 +10,9 @@ import pytest
 from _states import random_state
 
 from lzeebe.manifest import GENERATED_DIR
-from lzeebe.runtime.model import FORMS, ModelError, load_model, ode_function
-from lzeebe.runtime.params import resolve
+from lzeebe.runtime.loader import FORMS, ModelError, load_model, ode_function
 from lzeebe.runtime.scenario import load_scenario
+from lzeebe.runtime.spacecraft import resolve
 
 REPO = Path(__file__).resolve().parents[2]
 CASE1 = REPO / "scenarios" / "case1.toml"

@@ -1,4 +1,4 @@
-"""Tests for lzeebe.runtime.params: SI parameter values, attitude conversions, initial state."""
+"""Tests for lzeebe.runtime.spacecraft: SI parameter values, attitude conversions, initial state."""
 
 import math
 from pathlib import Path
@@ -6,10 +6,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lzeebe.runtime.model import ModelError, load_model
-from lzeebe.runtime.params import SIDEREAL_YEAR_S, euler_from_dcm, quaternion_from_dcm, resolve
+from lzeebe.runtime.loader import ModelError, load_model
 from lzeebe.runtime.scenario import load_scenario
 from lzeebe.runtime.simulate import initial_state
+from lzeebe.runtime.spacecraft import SIDEREAL_YEAR_S, euler_from_dcm, quaternion_from_dcm, resolve
 
 REPO = Path(__file__).resolve().parents[2]
 CASE1 = REPO / "scenarios" / "case1.toml"

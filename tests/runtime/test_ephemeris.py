@@ -1,9 +1,9 @@
-"""Tests for lzeebe.runtime.shadow: the cylindrical shadow of Eqs. (77)-(79)."""
+"""Tests for lzeebe.runtime.ephemeris: the cylindrical shadow of Eqs. (77)-(79)."""
 
 import numpy as np
 import pytest
 
-from lzeebe.runtime.shadow import (
+from lzeebe.runtime.ephemeris import (
     EARTH_SUN_RATE_RAD_S,
     OrbitGeometry,
     in_shadow,

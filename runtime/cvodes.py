@@ -1,0 +1,181 @@
+"""CVODES (SUNDIALS, through CasADi) over the schedule's segments, with the generated Jacobian.
+
+Each segment [ta, tb] has a constant ν (the shadow switches are segment ends, and segments are at
+most CHUNK_ORBITS long so that Ctrl-C is seen between calls). The Euler form is checked every
+EULER_CHECK_S against |θ1| → 90°. When CVODES fails in a segment, the segment is redone one
+output interval at a time, so that every instant reached before the failure is kept.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from .integrators import (
+    EULER_CHECK_S,
+    EULER_LIMIT_RAD,
+    Integration,
+    euler_limit_message,
+    interrupted_message,
+)
+from .loader import Model
+
+__all__ = ["Cvodes", "ode_function"]
+
+
+def ode_function(model: Model) -> ca.Function:
+    """f(x, t, p, ν) with its Jacobian supplied from the generated ∂f/∂x (for CVODES).
+
+    CasADi's canonical Jacobian has blocks for every input: ∂f/∂x, ∂f/∂t and ∂f/∂ν come from the
+    generated functions; ∂f/∂p is given as structurally zero since no run asks for parameter
+    sensitivities (it would be wrong for that use).
+    """
+    nx, npar = model.nx, len(model.parameters)
+    x = ca.MX.sym("x", nx)
+    t = ca.MX.sym("t")
+    p = ca.MX.sym("p", npar)
+    nu = ca.MX.sym("nu")
+    out = ca.MX.sym("out_xdot", nx)
+    dfdt, dfdnu = model["jac_f_tnu"](x, t, p, nu)
+    jac = ca.Function(
+        "jac_ode",
+        [x, t, p, nu, out],
+        [model["jac_f_x"](x, t, p, nu), dfdt, ca.MX(nx, npar), dfdnu],
+        ["x", "t", "p", "nu", "out_xdot"],
+        ["jac_xdot_x", "jac_xdot_t", "jac_xdot_p", "jac_xdot_nu"],
+    )
+    return ca.Function(
+        "ode",
+        [x, t, p, nu],
+        [model["f"](x, t, p, nu)],
+        ["x", "t", "p", "nu"],
+        ["xdot"],
+        {"custom_jacobian": jac, "jac_penalty": 0},
+    )
+
+
+class _Spans:
+    """CVODES over one span at a time; counts steps, evaluations and its own wall time."""
+
+    def __init__(self, model: Model, p: np.ndarray, opts: dict):
+        self.pvec = np.asarray(p, dtype=float)
+        x = ca.MX.sym("x", model.nx)
+        t = ca.MX.sym("t")
+        pp = ca.MX.sym("pp", len(self.pvec) + 1)
+        self.dae = {"x": x, "t": t, "p": pp, "ode": ode_function(model)(x, t, pp[:-1], pp[-1])}
+        self.opts = opts
+        self.steps = self.nfev = 0
+        self.wall = 0.0
+
+    def __call__(self, ta: float, grid, x0: np.ndarray, nu: float) -> np.ndarray:
+        """States at the instants ``grid`` (all > ta), one row each; RuntimeError on failure."""
+        w0 = time.perf_counter()
+        try:
+            integ = ca.integrator("cvodes_run", "cvodes", self.dae, ta, list(grid), self.opts)
+            out = integ(x0=x0, p=np.append(self.pvec, nu))
+            st = integ.stats()
+            self.steps += int(st.get("nsteps", 0))
+            self.nfev += int(st.get("nfevals", 0))
+        finally:
+            self.wall += time.perf_counter() - w0
+        return np.array(out["xf"]).T
+
+
+@dataclass(frozen=True)
+class Cvodes:
+    """CVODES with Newton iteration on the generated ∂f/∂x; ``method`` "adams" (default: about
+    half the steps of BDF on these non-stiff runs) or "bdf".
+
+    >>> run = lzeebe.simulate(sc, integrator=lzeebe.Cvodes(rtol=1e-11, atol=1e-14))
+    """
+
+    rtol: float = 1e-9
+    atol: float = 1e-12
+    method: str = "adams"
+    quiet: bool = False  # silence CVODES's own warnings
+    name: str = "cvodes"
+
+    def options(self) -> dict:
+        return {
+            "abstol": self.atol,
+            "reltol": self.rtol,
+            "max_num_steps": 1_000_000,
+            "linear_multistep_method": self.method,
+            "newton_scheme": "direct",
+            "disable_internal_warnings": bool(self.quiet),
+        }
+
+    def integrate(self, model, p, x0, schedule, progress=None) -> Integration:
+        cv = _Spans(model, p, self.options())
+        th1 = model.layout.attitude.start  # θ1's index (Euler form)
+        euler = model.form == "euler"
+        ts, xs, nus = [schedule.t_out[0]], [np.asarray(x0, dtype=float)], [schedule.nu(0.0)]
+        reason = None
+        xcur = xs[0]
+
+        def accept(grid, is_output, xf, nu):
+            """Keep the output instants of (grid, xf); return a reason to stop, or None."""
+            for tt, keep, xx in zip(grid, is_output, xf, strict=True):
+                if euler and abs(xx[th1]) > EULER_LIMIT_RAD:
+                    return euler_limit_message(xx[th1], tt)
+                if not np.all(np.isfinite(xx)):
+                    return f"the state became non-finite near t = {tt:.6g} s"
+                if keep:
+                    ts.append(float(tt))
+                    xs.append(xx)
+                    nus.append(nu)
+            return None
+
+        try:
+            for seg in schedule.segments():
+                grid, is_output = seg.grid, seg.is_output
+                if euler:
+                    checks = np.arange(seg.ta, seg.tb, EULER_CHECK_S)[1:]
+                    merged = np.union1d(grid, checks)
+                    is_output = np.isin(merged, grid[is_output])
+                    grid = merged
+                try:
+                    xf = cv(seg.ta, grid, xcur, seg.nu)
+                except RuntimeError as exc:
+                    reason = self._redo(cv, seg, grid, is_output, xcur, accept, exc)
+                    break
+                reason = accept(grid, is_output, xf, seg.nu)
+                if reason:
+                    break
+                xcur = xf[-1]
+                if progress is not None:
+                    progress(seg.tb)
+        except KeyboardInterrupt:
+            reason = interrupted_message(ts[-1])
+        return Integration(
+            np.array(ts),
+            np.array(xs),
+            np.array(nus),
+            reason is None,
+            reason,
+            cv.steps,
+            cv.nfev,
+            cv.wall,
+        )
+
+    @staticmethod
+    def _redo(cv, seg, grid, is_output, x0, accept, exc) -> str:
+        """Redo a failed segment instant by instant to keep what can be reached; the reason."""
+        t_prev, x_prev = seg.ta, x0
+        for tt, keep in zip(grid, is_output, strict=True):
+            try:
+                xx = cv(t_prev, [tt], x_prev, seg.nu)
+            except RuntimeError:
+                break
+            reason = accept([tt], [keep], xx, seg.nu)
+            if reason:
+                return reason
+            t_prev, x_prev = tt, xx[-1]
+        detail = str(exc).splitlines()[-1] if str(exc) else exc
+        return (
+            f"CVODES failed after t = {t_prev:.6g} s (in the segment {seg.ta:.6g}–{seg.tb:.6g} s): "
+            f"{detail}"
+        )

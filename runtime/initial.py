@@ -1,0 +1,47 @@
+"""x(0) in a model's state order, from the [initial] section of the scenario."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .attitude import quaternion_from_dcm
+from .loader import Model
+from .spacecraft import Spacecraft
+
+__all__ = ["initial_state"]
+
+
+def _modal_coordinates(craft: Spacecraft) -> np.ndarray:
+    """q(0): given, or from the tip deflections v_i = φ_i(ℓ) q_{2i−1}, w_i = φ_i(ℓ) q_{2i}."""
+    ini = craft.scenario.initial
+    if ini.tip_deflection_m is not None:
+        phis = np.repeat([m.phi_tip for m in craft.modes], 2)
+        return np.asarray(ini.tip_deflection_m, dtype=float) / phis
+    return np.asarray(ini.q, dtype=float)
+
+
+def initial_state(craft: Spacecraft, model: Model, euler: Model) -> np.ndarray:
+    """x(0) for ``model`` (either attitude form); ``euler`` is the Euler-form model of the same
+    boom count, whose ``dcm`` and ``jac_f_x`` turn θ and θ̇ into [ℓ] and ω.
+
+    frame = "orbital": ω = [Θ](θ)θ̇ + Ωℓ_c (Eq. 57), with [Θ]⁻¹ read off the block ∂θ̇/∂ω of the
+    generated ∂f/∂x; frame = "inertial": ω = 0.
+    """
+    ini = craft.scenario.initial
+    lay = euler.layout
+    theta = np.radians(ini.theta_deg)
+    q = _modal_coordinates(craft)
+    p_rate = np.asarray(ini.q_rate, dtype=float)
+    pvec = craft.parameter_vector(euler.parameters)
+    xe = lay.assemble(np.zeros(lay.n_q), np.zeros(3), q, theta)
+    ell = np.array(euler.call("dcm", xe))
+    if ini.frame == "inertial":
+        omega = np.zeros(3)
+    else:
+        xe[lay.p] = p_rate
+        jac = np.array(euler.call("jac_f_x", xe, 0.0, pvec, 0.0))
+        theta_inv = jac[lay.attitude, lay.omega]
+        omega = np.linalg.solve(theta_inv, np.radians(ini.theta_rate_deg_s))
+        omega = omega + craft.orbital_rate_rad_s * ell[:, 2]
+    att = theta if model.form == "euler" else quaternion_from_dcm(ell)
+    return model.layout.assemble(p_rate, omega, q, att)

@@ -1,0 +1,242 @@
+"""Load a generated model: check its manifest, compile its C on first use, fall back to CasADi's
+serialized functions. Never imports SymPy or the derivation.
+
+The compiled library is cached under ``$LZEEBE_CACHE`` (default ``~/.cache/lzeebe``) in a folder
+named by the hash of the manifest, so a regenerated model never reuses a stale binary. Two
+processes compiling the same library at once each write a temporary file and move it into place;
+the last one wins, and both are the same bytes.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+
+from lzeebe.manifest import (
+    DERIVATION_DIR,
+    GENERATED_DIR,
+    Manifest,
+    ManifestError,
+    derivation_hash,
+    sha256_file,
+)
+
+from .layout import StateLayout
+
+__all__ = ["FORMS", "Model", "ModelError", "cache_root", "load_model", "model_folder"]
+
+FORMS = ("quaternion", "euler")
+BACKENDS = ("auto", "compiled", "serialized")
+
+
+class ModelError(Exception):
+    """generated/ does not fit what was asked for; the message says how to fix it."""
+
+
+def cache_root() -> Path:
+    """Where compiled libraries are kept: ``$LZEEBE_CACHE``, else ``~/.cache/lzeebe``."""
+    return Path(os.environ.get("LZEEBE_CACHE", Path.home() / ".cache" / "lzeebe"))
+
+
+def check_manifest(manifest: Manifest, n_booms: int, *, staleness: bool = True) -> None:
+    """Refuse a generated model that does not fit: boom count, CasADi version, file hashes and
+    (``staleness=True``, where derivation/ is present) the derivation's code hash."""
+    problems = []
+    folder = manifest.folder
+    if manifest.n_booms != n_booms:
+        problems.append(f"it is for {manifest.n_booms} booms, not {n_booms}")
+    made = manifest.versions.get("casadi", "?")
+    if made.split(".")[:2] != ca.__version__.split(".")[:2]:
+        problems.append(f"it was made with CasADi {made}, this is CasADi {ca.__version__}")
+    for name, digest in manifest.files.items():
+        path = folder / name
+        if not path.exists():
+            problems.append(f"{name} is missing")
+        elif sha256_file(path) != digest:
+            problems.append(f"{name} was changed after it was generated")
+    if staleness and DERIVATION_DIR.is_dir():
+        if derivation_hash(dict(manifest.model)) != manifest.derivation_hash:
+            problems.append("derivation/ has changed since it was generated (stale equations)")
+    if problems:
+        raise ModelError(
+            f"{folder}: cannot use this generated model: "
+            + "; ".join(problems)
+            + ". To fix: run `lzeebe derive` (or `make derive`) to regenerate generated/."
+        )
+
+
+def _compile(source: Path, target: Path) -> bool:
+    cc = shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc")
+    if cc is None:
+        return False
+    target.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
+        tmp_so = Path(tmp) / target.name
+        cmd = [cc, "-O2", "-shared", "-fPIC", str(source), "-o", str(tmp_so), "-lm"]
+        res = subprocess.run(cmd, capture_output=True, text=True)
+        if res.returncode != 0:
+            return False
+        os.replace(tmp_so, target)
+    return True
+
+
+class _CasadiEvaluator:
+    """A CasADi Function called with NumPy in, NumPy out: the first output, 1-D for a column
+    vector, else 2-D (the same convention as :class:`~lzeebe.runtime.cfunc.CFunction`)."""
+
+    def __init__(self, fn: ca.Function):
+        self.fn = fn
+        self.name = fn.name()
+
+    def __call__(self, *inputs) -> np.ndarray:
+        out = np.array(self.fn(*inputs)[0] if self.fn.n_out() > 1 else self.fn(*inputs))
+        return out.ravel() if out.ndim == 2 and out.shape[1] == 1 else out
+
+
+@dataclass
+class Model:
+    """The generated functions of one model and attitude form, and their order of things.
+
+    >>> model = lzeebe.load_model(3, "quaternion")
+    >>> model.layout.omega                      # slice of ω in the state vector
+    >>> f = model.evaluator("f")                # ẋ = f(x, t, p, ν) as NumPy in, NumPy out
+    >>> model["jac_f_x"]                        # the CasADi Function itself (symbolic use, map)
+
+    ``backend`` is "compiled" (the generated C, built once per machine and cached) or
+    "serialized" (CasADi's own virtual machine, no compiler needed). The state and parameter
+    orders are the manifest's: :attr:`states`, :attr:`parameters`.
+    """
+
+    manifest: Manifest
+    form: str
+    backend: str  # "compiled" or "serialized"
+    functions: dict = field(default_factory=dict)
+    libraries: dict = field(default_factory=dict)  # library → compiled .so (compiled backend)
+
+    @property
+    def folder(self) -> Path:
+        return self.manifest.folder
+
+    @property
+    def n_booms(self) -> int:
+        return self.manifest.n_booms
+
+    @property
+    def states(self) -> list[str]:
+        return list(self.manifest.forms[self.form].states)
+
+    @property
+    def parameters(self) -> list[str]:
+        return list(self.manifest.parameter_names)
+
+    @property
+    def layout(self) -> StateLayout:
+        return StateLayout.from_states(self.states)
+
+    @property
+    def nx(self) -> int:
+        return len(self.states)
+
+    def __getitem__(self, key) -> ca.Function:
+        return self.functions[key]
+
+    def evaluator(self, key):
+        """``key`` as a NumPy callable: the compiled C through ctypes when the backend is
+        compiled (a few µs a call), else the CasADi Function. Either way the first output, 1-D
+        for a vector. Not reentrant: one per thread."""
+        from .cfunc import compiled_function  # here: cfunc needs nothing else of this module
+
+        return compiled_function(self, key) or _CasadiEvaluator(self.functions[key])
+
+    def call(self, key, *args):
+        """Evaluate a function numerically; one output → ndarray, several → tuple of them."""
+        out = self.functions[key](*args)
+        if isinstance(out, list | tuple):
+            return tuple(np.array(o) for o in out)
+        return np.array(out)
+
+
+def model_folder(n_booms: int, generated_dir: Path = GENERATED_DIR) -> Path:
+    folder = Path(generated_dir) / f"booms{n_booms}"
+    if not folder.is_dir():
+        have = sorted(p.name for p in Path(generated_dir).glob("booms*") if p.is_dir())
+        raise ModelError(
+            f"no generated model for {n_booms} booms: {folder} does not exist (generated/ has "
+            f"{', '.join(have) or 'none'}). Generate it with `lzeebe derive --booms {n_booms}`."
+        )
+    return folder
+
+
+def _compiled_libraries(manifest: Manifest) -> dict | None:
+    """library → compiled .so path (compiling on first use), or None without a compiler."""
+    libs = {}
+    for lib, src in manifest.c_sources.items():
+        so = cache_root() / manifest.digest[:16] / (Path(src).stem + ".so")
+        if not so.exists() and not _compile(manifest.folder / src, so):
+            return None
+        libs[lib] = so
+    return libs
+
+
+def load_model(
+    n_booms: int,
+    form: str = "quaternion",
+    *,
+    backend: str = "auto",
+    generated_dir: Path = GENERATED_DIR,
+    keys=None,
+    staleness_check: bool = True,
+) -> Model:
+    """The generated model for ``n_booms`` booms in attitude form ``form``.
+
+    backend: "auto" (compiled C where a C compiler exists, else serialized), "compiled" or
+    "serialized". keys: which functions to load (default: all of the form).
+    staleness_check: refuse a model whose derivation code has changed since it was generated
+    (the default); False still checks the boom count, the CasADi version and every file hash —
+    for timing or inspecting generated/ as it is while derivation/ is being edited.
+
+    Raises ModelError, whose message says which command fixes the problem.
+
+    >>> model = lzeebe.load_model(3, "quaternion")
+    >>> model.backend, model.nx
+    ('compiled', 19)
+    """
+    if form not in FORMS:
+        raise ModelError(f"attitude form {form!r}: expected one of {', '.join(FORMS)}")
+    if backend not in BACKENDS:
+        raise ModelError(f"backend {backend!r}: expected one of {', '.join(BACKENDS)}")
+    folder = model_folder(n_booms, generated_dir)
+    try:
+        manifest = Manifest.read(folder)
+    except ManifestError as exc:
+        raise ModelError(str(exc)) from None
+    check_manifest(manifest, n_booms, staleness=staleness_check)
+    entries = manifest.forms[form].functions
+    keys = list(entries) if keys is None else list(keys)
+    funcs, libs, used = {}, {}, "serialized"
+    if backend in ("auto", "compiled"):
+        libs = _compiled_libraries(manifest) or {}
+        if libs:
+            try:
+                for key in keys:
+                    funcs[key] = ca.external(entries[key].name, str(libs[entries[key].library]))
+                used = "compiled"
+            except RuntimeError:  # a cached library that does not load: use the serialized form
+                if backend == "compiled":
+                    raise
+                funcs, libs = {}, {}
+        elif backend == "compiled":
+            raise ModelError(
+                f"no working C compiler (cc/gcc): cannot compile {folder}; use backend='serialized'"
+            )
+    if not funcs:
+        for key in keys:
+            funcs[key] = ca.Function.load(str(folder / entries[key].file))
+    return Model(manifest, form, used, funcs, libs if used == "compiled" else {})

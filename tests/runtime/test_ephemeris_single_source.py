@@ -1,0 +1,258 @@
+"""One orbit-and-Sun geometry: the runtime's NumPy copy is held to the SymPy derivation.
+
+The rotation chain of equations.md section 1 (Eqs. 2, 4, 6, 8, 12) and the Sun line of section 5
+(Eqs. 70, 78, 79a) are written twice:
+
+* in the derivation (SymPy), which the radiation forces are derived with:
+  ``frames.rotation_obliquity`` [R(α)], ``frames.rotation_node`` [R(λ_N)],
+  ``frames.rotation_inclination`` [R(i)], ``frames.rotation_latitude`` [R(ψ)],
+  ``frames.orbital_from_inertial`` [R(ψ)][R(i)][R(λ_N)][R(α)], ``forces.sun_line_inertial``
+  ŝ = (cos λ_E, sin λ_E, 0), and ``forces.sun_line_body`` [L]ŝ with ψ = ψ0 + Ω t and
+  λ_E = λ_E0 + n_E t (the derivation's own time laws; taken here with [ℓ] = 1, i.e. in the
+  orbital axes abc);
+* in the runtime (NumPy), which the shadow switching instants are found with:
+  ``OrbitGeometry``, ``orbit_to_inertial``, ``spacecraft_position``, ``sun_direction`` and
+  ``shadow_function``.
+
+This module lambdifies the derivation's expressions and evaluates the runtime functions with the
+same numbers, at 2000 instants spread over 365.25 days (t = 0 and the end included), the Sun
+moving (n_E = 2π / sidereal year), for the report's Case 1, 2A and 2B orbits (read from
+scenarios/*.toml) and for random orbits (inclination, node, obliquity, phases, radius; fixed
+seed). Held to 1e-13: the orbit-to-inertial matrix, the orbital axes a, b, c in inertial
+components (a = R_C / R_c), the Sun line in inertial and in orbital axes, the (79a) quantity
+ŝ · R_C / R_c, and the shadow function g / R_c². A sign or axis change on either side moves some
+of these by O(1), far above the tolerance.
+
+The runtime side is imported in one place (below), so a rename of the module changes one line.
+"""
+
+import dataclasses
+import math
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from lzeebe.derivation import forces, frames
+from lzeebe.derivation.model import ModelDescription
+from lzeebe.runtime.ephemeris import (
+    EARTH_SUN_RATE_RAD_S,
+    OrbitGeometry,
+    orbit_to_inertial,
+    shadow_function,
+    spacecraft_position,
+    sun_direction,
+)
+
+SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
+CASES = {"case1": "case1.toml", "case2a": "case2a.toml", "case2b": "case2b.toml"}
+SIDEREAL_YEAR_S = 365.256363 * 86400.0
+N_E = 2.0 * math.pi / SIDEREAL_YEAR_S
+TIMES = np.linspace(0.0, 365.25 * 86400.0, 2000)
+TOL = 1e-13
+N_RANDOM = 3
+
+# The derivation's symbols, in the order the numeric functions below take them.
+SYM = ModelDescription().symbols
+T = SYM.t
+PARAMS = ("Omega", "n_E", "psi0", "incl", "lambda_N", "alpha", "lambda_E0")
+ARGS = [T] + [SYM.glob(n) for n in PARAMS]
+
+
+def _numeric(matrix: sp.Matrix):
+    """f(t, *params) -> array (len(t), rows, cols) of the SymPy matrix, entry by entry."""
+    entries = [sp.lambdify(ARGS, e, "numpy") for e in matrix]
+    rows, cols = matrix.shape
+
+    def f(t, *params):
+        t = np.asarray(t, dtype=float)
+        vals = [np.broadcast_to(np.asarray(g(t, *params), float), t.shape) for g in entries]
+        out = np.stack(vals)
+        return np.moveaxis(out, 0, -1).reshape(t.shape + (rows, cols))
+
+    return f
+
+
+def _derivation_functions():
+    g = SYM.glob
+    incl, lam_n, alpha = g("incl"), g("lambda_N"), g("alpha")
+    psi_t = g("psi0") + g("Omega") * T  # the law of forces.sun_line_body
+    lam_e_t = g("lambda_E0") + g("n_E") * T
+    # node-frame (ψ = 0 axes) -> inertial: ([R(i)][R(λ_N)][R(α)])ᵀ, from the single rotations
+    chain = (
+        frames.rotation_inclination(incl)
+        * frames.rotation_node(lam_n)
+        * frames.rotation_obliquity(alpha)
+    )
+    # the sun line in orbital axes exactly as the radiation forces use it, with [ℓ] = 1
+    identity = dict(zip(list(SYM.dcm), list(sp.eye(3)), strict=True))
+    sun_orbital = forces.sun_line_body(SYM).xreplace(identity)
+    return {
+        "orbit_to_inertial": _numeric(chain.T),
+        "orbit_to_inertial_psi0": _numeric(frames.orbital_from_inertial(0, incl, lam_n, alpha).T),
+        "orbital_from_inertial": _numeric(frames.orbital_from_inertial(psi_t, incl, lam_n, alpha)),
+        "latitude_chain": _numeric(frames.rotation_latitude(psi_t) * chain),
+        "sun_inertial": _numeric(forces.sun_line_inertial(lam_e_t)),
+        "sun_orbital": _numeric(sun_orbital),
+    }
+
+
+DERIVED = _derivation_functions()
+
+
+def _scenario_geometry(name: str) -> OrbitGeometry:
+    """The orbit of a scenario file, with the Sun moving (n_E = 2π / sidereal year)."""
+    o = tomllib.loads((SCENARIOS / CASES[name]).read_text())["orbit"]
+    re = o.get("earth_radius_m", 6378137.0)
+    radius = o["radius_m"] if "radius_m" in o else re + o["altitude_m"]
+    return OrbitGeometry(
+        radius_m=radius,
+        rate_rad_s=math.sqrt(o.get("mu_m3_s2", 3.986004418e14) / radius**3),
+        inclination_rad=math.radians(o["inclination_deg"]),
+        node_rad=math.radians(o["node_deg"]),
+        latitude_argument0_rad=math.radians(o["latitude_argument_deg"]),
+        sun_longitude0_rad=math.radians(o["sun_longitude_deg"]),
+        obliquity_rad=math.radians(o["obliquity_deg"]),
+        sun_rate_rad_s=N_E,
+        earth_radius_m=re,
+    )
+
+
+def _random_geometry(k: int) -> OrbitGeometry:
+    rng = np.random.default_rng([79, k])
+    radius = 6378137.0 + rng.uniform(200e3, 36000e3)
+    return OrbitGeometry(
+        radius_m=radius,
+        rate_rad_s=math.sqrt(3.986004418e14 / radius**3),
+        inclination_rad=rng.uniform(0.0, math.pi),
+        node_rad=rng.uniform(-math.pi, math.pi),
+        latitude_argument0_rad=rng.uniform(-math.pi, math.pi),
+        sun_longitude0_rad=rng.uniform(-math.pi, math.pi),
+        obliquity_rad=rng.uniform(-math.pi / 2, math.pi / 2),
+        sun_rate_rad_s=N_E,
+    )
+
+
+GEOMETRIES = {name: _scenario_geometry(name) for name in CASES} | {
+    f"random{k}": _random_geometry(k) for k in range(N_RANDOM)
+}
+
+
+def _params(geom: OrbitGeometry) -> tuple:
+    """The derivation's parameters (PARAMS order) for a runtime geometry."""
+    return (
+        geom.rate_rad_s,
+        geom.sun_rate_rad_s,
+        geom.latitude_argument0_rad,
+        geom.inclination_rad,
+        geom.node_rad,
+        geom.obliquity_rad,
+        geom.sun_longitude0_rad,
+    )
+
+
+def _runtime_orbital_axes(geom: OrbitGeometry, t) -> np.ndarray:
+    """Rows a, b, c (inertial components) from the runtime: a = R_C/R_c, c the orbit normal."""
+    a = spacecraft_position(geom, t) / geom.radius_m
+    c = np.broadcast_to(orbit_to_inertial(geom)[:, 2], a.shape)
+    return np.stack([a, np.cross(c, a), c], axis=-2)
+
+
+def _worst(x, y) -> float:
+    return float(np.max(np.abs(np.asarray(x) - np.asarray(y))))
+
+
+@pytest.fixture(params=list(GEOMETRIES), scope="module")
+def geom(request) -> OrbitGeometry:
+    return GEOMETRIES[request.param]
+
+
+def test_scenarios_and_sun_rate():
+    """The scenario orbits are the report's cases; the runtime's n_E is one turn a sidereal year."""
+    assert math.isclose(EARTH_SUN_RATE_RAD_S, N_E, rel_tol=1e-12)
+    deg = {k: tuple(np.degrees(_params(g)[2:])) for k, g in GEOMETRIES.items() if k in CASES}
+    # (psi0, i, lambda_N, alpha, lambda_E0), equations.md section 8
+    assert np.allclose(deg["case1"], (0.0, 60.0, 0.0, 23.44, 0.0))
+    assert np.allclose(deg["case2b"], (0.0, 60.0, 0.0, 23.44, 0.0))
+    assert np.allclose(deg["case2a"], (0.0, 66.5, 180.0, 23.44, 90.0))
+
+
+def test_orbit_to_inertial_matrix(geom):
+    """[R(α)]ᵀ[R(λ_N)]ᵀ[R(i)]ᵀ of the runtime equals the derivation's, built two ways."""
+    p = _params(geom)
+    rt = orbit_to_inertial(geom)
+    assert _worst(rt, DERIVED["orbit_to_inertial"](0.0, *p)) <= TOL
+    assert _worst(rt, DERIVED["orbit_to_inertial_psi0"](0.0, *p)) <= TOL
+
+
+def test_orbital_axes_over_a_year(geom):
+    """[R(ψ)][R(i)][R(λ_N)][R(α)] at ψ = ψ0 + Ω t: rows a (= R_C/R_c), b, c from the runtime."""
+    p = _params(geom)
+    rt = _runtime_orbital_axes(geom, TIMES)
+    for key in ("orbital_from_inertial", "latitude_chain"):
+        assert _worst(rt, DERIVED[key](TIMES, *p)) <= TOL, key
+    r = spacecraft_position(geom, TIMES)
+    assert _worst(np.linalg.norm(r, axis=-1) / geom.radius_m, 1.0) <= TOL
+    # a scalar t gives the same as the array (to rounding)
+    for k in (0, len(TIMES) // 3, len(TIMES) - 1):
+        assert _worst(spacecraft_position(geom, TIMES[k]), r[k]) / geom.radius_m <= TOL
+
+
+def test_spacecraft_position_direction(geom):
+    """R_C / R_c = [R(α)]ᵀ[R(λ_N)]ᵀ[R(i)]ᵀ[R(ψ)]ᵀ (1, 0, 0)ᵀ of the derivation (Eq. 78)."""
+    d = DERIVED["orbital_from_inertial"](TIMES, *_params(geom))[:, 0, :]
+    assert _worst(spacecraft_position(geom, TIMES) / geom.radius_m, d) <= TOL
+
+
+def test_sun_line_over_a_year(geom):
+    """ŝ(t) in inertial axes, and in orbital axes as the radiation forces take it (Eq. 71)."""
+    p = _params(geom)
+    s_rt = sun_direction(geom, TIMES)
+    assert _worst(s_rt, DERIVED["sun_inertial"](TIMES, *p)[..., 0]) <= TOL
+    s_orb_rt = np.einsum("nij,nj->ni", _runtime_orbital_axes(geom, TIMES), s_rt)
+    assert _worst(s_orb_rt, DERIVED["sun_orbital"](TIMES, *p)[..., 0]) <= TOL
+    # the Sun really moves: λ_E sweeps a full turn over the year
+    lam = np.unwrap(np.arctan2(s_rt[:, 1], s_rt[:, 0]))
+    assert lam[-1] - lam[0] > 2 * math.pi * 0.99
+
+
+def test_shadow_quantity_79a(geom):
+    """ŝ · R_C (79a) and the shadow function g of the runtime, from the derivation's Sun line."""
+    p = _params(geom)
+    rc = geom.radius_m
+    d_der = DERIVED["sun_orbital"](TIMES, *p)[:, 0, 0]  # ŝ · a = ŝ · R_C / R_c
+    d_rt = np.sum(sun_direction(geom, TIMES) * spacecraft_position(geom, TIMES), axis=-1)
+    assert _worst(d_rt / rc, d_der) <= TOL
+    g_der = 1.0 - d_der * np.abs(d_der) - (geom.earth_radius_m / rc) ** 2
+    assert _worst(shadow_function(geom, TIMES) / rc**2, g_der) <= TOL
+    assert np.ptp(d_der) > 1.0  # the quantity is not trivially constant
+
+
+def test_79a_is_the_derivations_sun_line():
+    """The sheet's explicit (79a) is, symbol for symbol, the a-component of the derivation's ŝ."""
+    g = SYM.glob
+    psi, lam_e = sp.symbols("psi lambda_E", real=True)
+    incl, lam_n, alpha = g("incl"), g("lambda_N"), g("alpha")
+    cos, sin = sp.cos, sp.sin
+    sheet = (
+        cos(lam_e) * (cos(psi) * cos(lam_n) - sin(psi) * cos(incl) * sin(lam_n))
+        + sin(lam_e) * cos(alpha) * (cos(psi) * sin(lam_n) + sin(psi) * cos(incl) * cos(lam_n))
+        + sin(lam_e) * sin(alpha) * sin(psi) * sin(incl)
+    )
+    s_orb = frames.orbital_from_inertial(psi, incl, lam_n, alpha) * forces.sun_line_inertial(lam_e)
+    assert sp.expand(s_orb[0] - sheet) == 0
+    law = {psi: g("psi0") + g("Omega") * T, lam_e: g("lambda_E0") + g("n_E") * T}
+    identity = dict(zip(list(SYM.dcm), list(sp.eye(3)), strict=True))
+    body = forces.sun_line_body(SYM).xreplace(identity)
+    assert sp.expand(body[0] - sheet.xreplace(law)) == 0
+
+
+def test_a_wrong_sun_motion_is_seen(geom):
+    """Guard on the tolerance: the runtime with the Sun held fails the comparison by far."""
+    held = dataclasses.replace(geom, sun_rate_rad_s=0.0)
+    s_orb_rt = np.einsum(
+        "nij,nj->ni", _runtime_orbital_axes(held, TIMES), sun_direction(held, TIMES)
+    )
+    assert _worst(s_orb_rt, DERIVED["sun_orbital"](TIMES, *_params(geom))[..., 0]) > 0.5
