@@ -156,4 +156,7 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         code = 130
+    except BrokenPipeError:  # `lzeebe linearize case2a | head`: the reader has gone
+        sys.stderr.close()
+        code = 0
     sys.exit(code)

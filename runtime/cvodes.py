@@ -89,7 +89,10 @@ class Cvodes:
     """CVODES with Newton iteration on the generated ∂f/∂x; ``method`` "adams" (default: about
     half the steps of BDF on these non-stiff runs) or "bdf".
 
+    >>> sc = lzeebe.load_scenario("case2b", ["run.orbits=0.1"])
     >>> run = lzeebe.simulate(sc, integrator=lzeebe.Cvodes(rtol=1e-11, atol=1e-14))
+    >>> run.summary["finished"], run.summary["integrator"]
+    (True, 'cvodes')
     """
 
     rtol: float = 1e-9

@@ -83,7 +83,10 @@ class RK4Gill:
     ``step_s``. Lands on every output instant and shadow switch; calls the compiled f through
     ctypes when the model is compiled.
 
+    >>> sc = lzeebe.load_scenario("case2b", ["run.duration_s=60"])
     >>> run = lzeebe.simulate(sc, integrator=lzeebe.RK4Gill(step_s=0.5, adaptive=False))
+    >>> run.summary["steps"], run.summary["rhs_evaluations"]          # 4 evaluations a step
+    (120, 480)
     """
 
     rtol: float = 1e-9

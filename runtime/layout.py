@@ -22,9 +22,11 @@ _ATTITUDE = {"euler": ("theta1", "theta2", "theta3"), "quaternion": ("e0", "e1",
 class StateLayout:
     """Named slices of the state vector of one model and attitude form.
 
-    >>> layout = StateLayout.from_states(model.states)   # or model.layout
-    >>> x[layout.omega]          # ω, rad/s
-    >>> x[..., layout.q]         # works on (n, nx) arrays of states too
+    >>> layout = lzeebe.load_model(3, "euler").layout   # or StateLayout.from_states(names)
+    >>> layout.omega, layout.attitude                    # x[layout.omega] is ω, rad/s
+    (slice(6, 9, None), slice(15, 18, None))
+    >>> layout.names[layout.q]                           # x[..., layout.q] on (n, nx) arrays
+    ('q1', 'q2', 'q3', 'q4', 'q5', 'q6')
     """
 
     n_booms: int

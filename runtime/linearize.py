@@ -160,9 +160,13 @@ class Linearization:
     prints, as data).
 
     >>> lin = lzeebe.linearize(lzeebe.load_scenario("case2a"))
-    >>> [round(m.period_orbits, 3) for m in lin.modes][:2]
+    >>> [round(m.period_orbits, 3) for m in lin.modes][:3]    # pitch (near-neutral), roll/yaw
+    [96.787, 1.001, 0.501]
     >>> print(lin.report())              # the text `lzeebe linearize` prints
-    >>> lin.to_dict()                    # the JSON of `lzeebe linearize --json`
+    case2a: linearization about the planar gravity-gradient equilibrium
+    ...
+    >>> sorted(lin.to_dict())[:3]        # the JSON of `lzeebe linearize --json`
+    ['boom_modal_omega_rad_s', 'comparison', 'eigenvalues']
     """
 
     scenario: str
@@ -194,6 +198,10 @@ def linearize(scenario: Scenario) -> Linearization:
     found by Levenberg–Marquardt on f(x) = 0 of the generated Euler-form model; the motion is the
     eigen-decomposition of the generated ∂f/∂x there, with the radiation off (ν = 0, t = 0).
     Raises ModelError when no generated model fits.
+
+    >>> lin = lzeebe.linearize(lzeebe.load_scenario("case2a"))
+    >>> lin.modes[1].label, round(lin.modes[1].omega_rad_s / lin.orbital_rate_rad_s, 3)
+    ('roll/yaw (out-of-plane)', 0.999)
     """
     data, xeq, a, lam, states = _linearization(scenario)
     modes = tuple(

@@ -106,8 +106,10 @@ class Model:
 
     >>> model = lzeebe.load_model(3, "quaternion")
     >>> model.layout.omega                      # slice of ω in the state vector
+    slice(6, 9, None)
     >>> f = model.evaluator("f")                # ẋ = f(x, t, p, ν) as NumPy in, NumPy out
-    >>> model["jac_f_x"]                        # the CasADi Function itself (symbolic use, map)
+    >>> model["jac_f_x"].name_in()              # the CasADi Function itself (symbolic use, map)
+    ['x', 't', 'p', 'nu']
 
     ``backend`` is "compiled" (the generated C, built once per machine and cached) or
     "serialized" (CasADi's own virtual machine, no compiler needed). The state and parameter
@@ -205,8 +207,8 @@ def load_model(
     Raises ModelError, whose message says which command fixes the problem.
 
     >>> model = lzeebe.load_model(3, "quaternion")
-    >>> model.backend, model.nx
-    ('compiled', 19)
+    >>> model.nx, model.states[-4:]
+    (19, ['e0', 'e1', 'e2', 'e3'])
     """
     if form not in FORMS:
         raise ModelError(f"attitude form {form!r}: expected one of {', '.join(FORMS)}")

@@ -63,6 +63,7 @@ class Run:
     >>> run.summary["finished"], list(run.table.columns[:4])
     (True, ['t_s', 'theta1_rad', 'theta2_rad', 'theta3_rad'])
     >>> run.save("runs/case2b")            # trajectory.csv, params.json, summary.json, plots
+    PosixPath('runs/case2b')
     """
 
     scenario: Scenario
@@ -167,8 +168,8 @@ def simulate(
 
     >>> sc = lzeebe.load_scenario("case2b", ["run.orbits=1"])
     >>> run = lzeebe.simulate(sc)
-    >>> run.table["theta2_rad"].abs().max()        # rad
-    0.087...
+    >>> round(float(run.table["theta2_rad"].abs().max()), 3)        # rad: θ2 about ±5°
+    0.087
     """
     t_start = time.perf_counter()
     if out is not None:

@@ -49,9 +49,10 @@ class Segment:
 class SunlitSchedule:
     """The shadow intervals (not clipped at t_end), ν(t), output instants and segment ends.
 
+    >>> craft = lzeebe.Spacecraft.from_scenario(lzeebe.load_scenario("case1"))
     >>> sched = lzeebe.SunlitSchedule.for_spacecraft(craft)
-    >>> sched.nu(0.0), len(sched.intervals), sched.t_out[-1] == sched.t_end_s
-    (0.0, 21, True)
+    >>> sched.nu(0.0), len(sched.intervals), bool(sched.t_out[-1] == sched.t_end_s)
+    (0.0, 22, True)
     """
 
     t_end_s: float

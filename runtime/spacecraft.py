@@ -72,8 +72,8 @@ class Spacecraft:
     modes (equations.md §7) and the parameter values by name.
 
     >>> craft = lzeebe.Spacecraft.from_scenario(lzeebe.load_scenario("case1"))
-    >>> craft.orbital_period_s, craft.modes[0].omega_rad_s
-    (5989.28..., 0.02351...)
+    >>> round(craft.orbital_period_s, 2), round(craft.modes[0].omega_rad_s, 6)
+    (5989.29, 0.023511)
     """
 
     scenario: Scenario

@@ -1,0 +1,37 @@
+"""The public face: what `lzeebe` exports, that each public name says how to use it, and that the
+examples in those docstrings run and print what they say (doctest)."""
+
+import doctest
+import inspect
+
+import numpy as np
+import pytest
+
+import lzeebe
+
+
+def test_every_public_name_is_documented_with_an_example():
+    undocumented, no_example = [], []
+    for name in lzeebe.__all__:
+        obj = getattr(lzeebe, name)
+        doc = inspect.getdoc(obj) or ""
+        if len(doc) < 40:
+            undocumented.append(name)
+    assert undocumented == [], f"public names without a docstring: {undocumented}"
+    for name in ("load_scenario", "simulate", "linearize", "load_model", "Run", "Scenario"):
+        if ">>>" not in (inspect.getdoc(getattr(lzeebe, name)) or ""):
+            no_example.append(name)
+    assert no_example == []
+
+
+@pytest.mark.parametrize(
+    "name", [n for n in lzeebe.__all__ if ">>>" in (getattr(lzeebe, n).__doc__ or "")]
+)
+def test_docstring_examples_run(name, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    obj = getattr(lzeebe, name)
+    finder = doctest.DocTestFinder(recurse=False)
+    runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
+    for test in finder.find(obj, name, globs={"lzeebe": lzeebe, "np": np}):
+        runner.run(test)
+    assert runner.failures == 0, f"{name}: {runner.failures} failing example(s)"
