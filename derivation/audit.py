@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from . import energy, report_forms
-from .booms import PHI, X, boom_position
+from .booms import PHI, X_ALONG, boom_position
 
 
 @dataclass
@@ -96,7 +96,7 @@ def audit_steps(d) -> list[AuditStep]:
         add(
             "(22)–(23)",
             "u_2 for β_2 = 120°: −(√3/2)v_2 i − ½v_2 j + w_2 k",
-            boom_position(b2) - X * sp.Matrix([sp.cos(b2.beta), sp.sin(b2.beta), 0]),
+            boom_position(b2) - X_ALONG * sp.Matrix([sp.cos(b2.beta), sp.sin(b2.beta), 0]),
             u2,
             beta,
         )

@@ -14,7 +14,7 @@ from __future__ import annotations
 import sympy as sp
 
 # Placeholders for the integration variable x and the mode shape φ_i(x) inside an integrand.
-X = sp.Symbol("x", real=True)
+X_ALONG = sp.Symbol("x", real=True)  # distance along a boom from C (not {X}, the forcing)
 PHI = sp.Symbol("varphi", real=True)
 
 
@@ -28,7 +28,7 @@ def boom_axes(beta) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
 def boom_position(boom) -> sp.Matrix:
     """r_i + u_i = x e_i + φ_i(x)(q_{2i−1} n_i + q_{2i} k), Eqs. (22)–(23), (33)."""
     e, n, k = boom_axes(boom.beta)
-    return X * e + PHI * (boom.qv * n + boom.qw * k)
+    return X_ALONG * e + PHI * (boom.qv * n + boom.qw * k)
 
 
 def boom_elastic_velocity(boom) -> sp.Matrix:
@@ -39,7 +39,7 @@ def boom_elastic_velocity(boom) -> sp.Matrix:
 
 def boom_tip_position(boom) -> sp.Matrix:
     """r_i(ℓ_i) + u_i(ℓ_i) with φ_i(ℓ_i) = phi_i, Eq. (72)."""
-    return boom_position(boom).subs({X: boom.ltip, PHI: boom.phi})
+    return boom_position(boom).subs({X_ALONG: boom.ltip, PHI: boom.phi})
 
 
 def modal_moment(boom, a: int, b: int):
@@ -55,11 +55,11 @@ def modal_moment(boom, a: int, b: int):
 
 
 def integrate_over_boom(expr, boom):
-    """∫ expr dm_i for an expression polynomial in x and φ_i(x) (the placeholders X, PHI)."""
+    """∫ expr dm_i for an expression polynomial in x and φ_i(x) (the placeholders X_ALONG, PHI)."""
     expr = sp.expand(expr)
     if expr == 0:
         return sp.Integer(0)
-    poly = sp.Poly(expr, X, PHI)
+    poly = sp.Poly(expr, X_ALONG, PHI)
     return sp.Add(*[c * modal_moment(boom, a, b) for (a, b), c in poly.terms()])
 
 

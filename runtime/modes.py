@@ -70,19 +70,19 @@ class BoomMode:
 
     def phi(self, s):
         """φ(s), kg^-½; s the distance from the root, m (array-like)."""
-        return self.amplitude * _shape(0, self.beta, self.sigma, s)
+        return self.amplitude * _shape_derivative(0, self.beta, self.sigma, s)
 
     def dphi(self, s):
         """φ'(s), kg^-½/m; s in m."""
-        return self.amplitude * _shape(1, self.beta, self.sigma, s)
+        return self.amplitude * _shape_derivative(1, self.beta, self.sigma, s)
 
     def d2phi(self, s):
         """φ''(s), kg^-½/m²; s in m."""
-        return self.amplitude * _shape(2, self.beta, self.sigma, s)
+        return self.amplitude * _shape_derivative(2, self.beta, self.sigma, s)
 
     def d3phi(self, s):
         """φ'''(s), kg^-½/m³; s in m."""
-        return self.amplitude * _shape(3, self.beta, self.sigma, s)
+        return self.amplitude * _shape_derivative(3, self.beta, self.sigma, s)
 
     def damping(self, zeta: float) -> float:
         """Modal damping coefficient C = 2 ζ ω (1 − M φ(ℓ)²), 1/s (Eq. 88).
@@ -94,7 +94,7 @@ class BoomMode:
         return 2.0 * zeta * self.omega_rad_s * self.tip_ratio
 
 
-def _shape(order: int, beta: float, sigma: float, s):
+def _shape_derivative(order: int, beta: float, sigma: float, s):
     """n-th s-derivative (n = order, 0..3) of cosh βs − cos βs − σ (sinh βs − sin βs)."""
     z = beta * np.asarray(s, dtype=float)
     ch, c, sh, sn = np.cosh(z), np.cos(z), np.sinh(z), np.sin(z)
@@ -173,12 +173,12 @@ def boom_mode(
 
     s = 0.5 * ell * (_GAUSS_X + 1.0)  # Gauss nodes on [0, ℓ]
     w = 0.5 * ell * _GAUSS_W
-    psi, psi_tip = _shape(0, beta, sigma, s), float(_shape(0, beta, sigma, ell))
+    psi, psi_tip = _shape_derivative(0, beta, sigma, s), float(_shape_derivative(0, beta, sigma, ell))
     amplitude = 1.0 / math.sqrt(rho * float(w @ psi**2) + M * psi_tip**2)
 
     phi = amplitude * psi
-    dphi = amplitude * _shape(1, beta, sigma, s)
-    d2phi = amplitude * _shape(2, beta, sigma, s)
+    dphi = amplitude * _shape_derivative(1, beta, sigma, s)
+    d2phi = amplitude * _shape_derivative(2, beta, sigma, s)
     phi_tip = amplitude * psi_tip
     X, x = r0 + ell, r0 + s
     b = rho * float(w @ (x * phi)) + M * X * phi_tip
