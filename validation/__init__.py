@@ -1,0 +1,35 @@
+"""The evidence that the LZEEBE model is right: regenerate ``docs/validation.md`` and its plots.
+
+    python validation/validate.py            # docs/validation.md, docs/img/validation_*.png
+    python validation/validate.py --quick    # shorter runs, written to build/validation-quick/
+    python -m validation                     # the same as validation/validate.py
+    make validate                            # the full run
+
+Six checks, each a section of the document with its numbers, its criterion and PASS/FAIL:
+
+1. the Jacobi integral h of equations.md §9 (conservative: constant; damped: never increasing);
+2. linear theory (§9) against ``lzeebe linearize`` (stiffened and nominal spacecraft);
+3. the independent sympy.physics.mechanics derivation (cited: its pytest file is run here in a
+   subprocess; this package itself never imports SymPy);
+4. convergence: fixed-step Runge-Kutta-Gill at fourth order, CVODES as the tolerance tightens;
+5. the report's cases 1, 2A and 2B (§8) on the nominal spacecraft, beside the report's words;
+6. the boom mode (§7): βℓ against an independent Hermite finite-element model, the Rayleigh
+   estimate, and the tip-mass boundary condition.
+
+Nothing here tunes the model: every run uses the shipped scenarios, with only the overrides
+stated in the document (the same ``--set`` strings the CLI takes).
+
+One concept per module:
+
+- ``cli``: the command line, the order of the checks, their timing;
+- ``report``: rows with PASS/FAIL, Markdown tables, the document and its images;
+- ``host``: the machine and the git state printed in the document's header;
+- ``paths``: where the repository, the scenarios and the documents are;
+- ``pipeline``: one shipped scenario through ``lzeebe simulate``, read back;
+- ``fem``: the independent Hermite finite-element cantilever of check 6;
+- ``jacobi``, ``linear``, ``kane``, ``convergence``, ``cases``, ``modes``: checks 1 to 6.
+
+Every check module has the same three steps: ``compute(ctx, ...)`` runs the model and returns
+a frozen dataclass of the figures, ``plot(ctx, figures)`` writes its images, and
+``render(ctx, figures)`` returns its :class:`~validation.report.Section` of Markdown.
+"""
