@@ -20,6 +20,7 @@ import numpy as np
 
 from . import rk4gill
 from .loader import Model
+from .scenario import EULER_LIMIT_DEG
 from .schedule import SunlitSchedule
 
 __all__ = [
@@ -30,7 +31,7 @@ __all__ = [
     "euler_limit_message",
 ]
 
-EULER_LIMIT_RAD = math.radians(85.0)
+EULER_LIMIT_RAD = math.radians(EULER_LIMIT_DEG)
 EULER_CHECK_S = 5.0  # the Euler form is checked against EULER_LIMIT_RAD at least this often
 
 Progress = Callable[[float], None]

@@ -173,7 +173,10 @@ def boom_mode(
 
     s = 0.5 * ell * (_GAUSS_X + 1.0)  # Gauss nodes on [0, ℓ]
     w = 0.5 * ell * _GAUSS_W
-    psi, psi_tip = _shape_derivative(0, beta, sigma, s), float(_shape_derivative(0, beta, sigma, ell))
+    psi, psi_tip = (
+        _shape_derivative(0, beta, sigma, s),
+        float(_shape_derivative(0, beta, sigma, ell)),
+    )
     amplitude = 1.0 / math.sqrt(rho * float(w @ psi**2) + M * psi_tip**2)
 
     phi = amplitude * psi

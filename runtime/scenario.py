@@ -44,6 +44,8 @@ __all__ = [
 REQUIRED = object()  # no default: the key must be given
 OPTIONAL = object()  # no default: the key may be absent (alternative of a one-of group)
 _STEM = "<file stem>"  # default of `name`
+#: |θ1| at which a run in the Euler form stops (it is singular at ±90°)
+EULER_LIMIT_DEG = 85.0
 
 
 @dataclass(frozen=True)
@@ -372,6 +374,16 @@ class _Resolver:
                     f"initial.theta_rate_deg_s = {_show(ini['theta_rate_deg_s'])}: "
                     'expected zeros (or leave it out) with initial.frame = "inertial"; '
                     'use frame = "orbital" to give rates',
+                )
+        euler = s["run"].get("attitude") == "euler"
+        if euler and ok("initial.theta_deg", "run.attitude"):
+            theta1 = ini["theta_deg"][0]
+            if abs(theta1) >= EULER_LIMIT_DEG:
+                self.fail(
+                    "initial.theta_deg",
+                    f"initial.theta_deg = {_show(ini['theta_deg'])}: expected |θ1| below "
+                    f'{EULER_LIMIT_DEG:g}° with run.attitude = "euler" (the Euler form is '
+                    'singular at ±90°); use run.attitude = "quaternion"',
                 )
 
 

@@ -116,12 +116,20 @@ class SunlitSchedule:
         """The segments in order, each with its output instants (found by bisection, so the work
         per segment does not grow with the run's length)."""
         t_out = self.t_out
+        claimed = 0  # the last output instant reported (t_out[0] = 0 is the initial state)
         for ta, tb in zip(self.bounds[:-1], self.bounds[1:], strict=True):
-            lo = int(np.searchsorted(t_out, ta, side="right"))
+            # not ``claimed`` again: an end just before an output instant stood for it
+            lo = max(int(np.searchsorted(t_out, ta, side="right")), claimed + 1)
             hi = int(np.searchsorted(t_out, tb, side="left"))
             inner = t_out[lo:hi]
-            near = [j for j in (hi - 1, hi) if lo <= j < len(t_out)]
-            end_is_output = any(abs(t_out[j] - tb) <= _OUTPUT_ATOL_S for j in near)
+            near = [
+                j
+                for j in (hi - 1, hi)
+                if lo <= j < len(t_out) and abs(t_out[j] - tb) <= _OUTPUT_ATOL_S
+            ]
+            end_is_output = bool(near)
+            if near:
+                claimed = near[-1]
             if hi > lo and abs(inner[-1] - tb) <= _OUTPUT_ATOL_S:
                 inner = inner[:-1]  # tb itself stands for that instant
             grid = np.append(inner, tb)

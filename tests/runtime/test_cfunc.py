@@ -1,6 +1,8 @@
 """Tests for lzeebe.runtime.cfunc: the generated C called through ctypes agrees with CasADi's call
-of the same function, and RK4-Gill gives the same trajectory through either path."""
+of the same function, and RK4-Gill (``lzeebe.RK4Gill``, which takes ``Model.evaluator("f")``)
+gives the same trajectory through either path."""
 
+import dataclasses
 import shutil
 import subprocess
 from pathlib import Path
@@ -10,12 +12,10 @@ import numpy as np
 import pytest
 from _states import random_state
 
-from lzeebe.runtime import cfunc, outputs
-from lzeebe.runtime import simulate as sim
+import lzeebe
+from lzeebe.runtime import cfunc
 from lzeebe.runtime.cfunc import CFunction, compiled_function, library_path
 from lzeebe.runtime.loader import FORMS, load_model
-from lzeebe.runtime.scenario import load_scenario
-from lzeebe.runtime.spacecraft import resolve
 
 REPO = Path(__file__).resolve().parents[2]
 SCENARIOS = REPO / "scenarios"
@@ -40,19 +40,15 @@ def compiled():
 
 @pytest.fixture(scope="module")
 def pvec():
-    res = resolve(load_scenario(SCENARIOS / "case1.toml"))
-    return res.vector(load_model(3, "quaternion", backend="serialized", keys=["f"]).parameters)
-
-
-@pytest.fixture
-def no_plots(monkeypatch):
-    monkeypatch.setattr(outputs, "plot_run", lambda *a, **k: [])
+    craft = lzeebe.Spacecraft.from_scenario(lzeebe.load_scenario(SCENARIOS / "case1.toml"))
+    model = load_model(3, "quaternion", backend="serialized", keys=["f"])
+    return craft.parameter_vector(model.parameters)
 
 
 def inputs_for(model, key, x, t, p, nu):
     by_name = {"x": x, "t": t, "p": p, "nu": nu}
-    entry = model.manifest["forms"][model.form]["functions"][key]
-    return [by_name[name] for name in entry["inputs"]]
+    entry = model.manifest.forms[model.form].functions[key]
+    return [by_name[name] for name in entry.inputs]
 
 
 def rel(a, b) -> float:
@@ -195,8 +191,20 @@ def test_compiled_function_finds_the_library_load_model_made(compiled, tmp_path,
     assert compiled_function(model, "f").so_path == so
     with pytest.raises(KeyError):
         compiled_function(model, "no_such_function")
+    # the model keeps the libraries load_model made: a later $LZEEBE_CACHE does not move them
     monkeypatch.setenv("LZEEBE_CACHE", str(tmp_path / "empty-cache"))
-    assert compiled_function(model, "f") is None  # the library cannot be found
+    assert library_path(model, "f") == so and compiled_function(model, "f").so_path == so
+
+    def with_core(path):
+        return dataclasses.replace(model, libraries={**model.libraries, "core": path})
+
+    assert compiled_function(with_core(tmp_path / "gone.so"), "f") is None  # cannot be found
+    not_a_library = tmp_path / "not_a_library.so"
+    not_a_library.write_bytes(b"not ELF")
+    assert compiled_function(with_core(not_a_library), "f") is None  # cannot be loaded
+    other = library_path(model, "A")  # a CasADi library, but not the one that holds f
+    assert compiled_function(with_core(other), "f") is None
+    assert isinstance(compiled_function(with_core(so), "f"), CFunction)
 
 
 # --------------------------------------------------------------------------------------------
@@ -204,37 +212,34 @@ def test_compiled_function_finds_the_library_load_model_made(compiled, tmp_path,
 # --------------------------------------------------------------------------------------------
 
 
-def rk4_run(tmp_path, monkeypatch, tag, spy=True):
-    """(RunResult, summary) of a short RK4-Gill run; records whether the C call was used."""
-    got, used = {}, {}
-    real_integrate, real_cf = sim.integrate_rk4gill, cfunc.compiled_function
-
-    def spy_integrate(*args, **kwargs):
-        got["run"] = real_integrate(*args, **kwargs)
-        return got["run"]
+def rk4_run(monkeypatch, spy=True):
+    """(Integration, summary, evaluators made) of a short RK4-Gill run in memory; records
+    whether the C call was used."""
+    used = {}
+    real_cf = cfunc.compiled_function
 
     def spy_cf(model, key):
         used[key] = real_cf(model, key)
         return used[key]
 
     with monkeypatch.context() as m:
-        m.setattr(sim, "integrate_rk4gill", spy_integrate)
         if spy:
             m.setattr(cfunc, "compiled_function", spy_cf)
-        scenario = load_scenario(
+        scenario = lzeebe.load_scenario(
             SCENARIOS / "case2b.toml",
             ["run.orbits=0.05", "run.rk4_step_s=1", 'run.integrator="rk4-gill"'],
         )
-        summary = sim.simulate(scenario, tmp_path / tag, quiet=True)
-    return got["run"], summary, used
+        run = lzeebe.simulate(scenario)
+    assert run.summary["integrator"] == "rk4-gill"
+    return run.integration, run.summary, used
 
 
 @needs_cc
-def test_rk4_gill_trajectory_is_the_same_through_the_c_call(tmp_path, monkeypatch, no_plots):
-    fast, s_fast, used = rk4_run(tmp_path, monkeypatch, "ctypes")
+def test_rk4_gill_trajectory_is_the_same_through_the_c_call(monkeypatch):
+    fast, s_fast, used = rk4_run(monkeypatch)
     assert s_fast["backend"] == "compiled" and isinstance(used["f"], CFunction)
     monkeypatch.setattr(cfunc, "compiled_function", lambda model, key: None)
-    slow, s_slow, _ = rk4_run(tmp_path, monkeypatch, "casadi", spy=False)
+    slow, s_slow, _ = rk4_run(monkeypatch, spy=False)
     assert fast.finished and slow.finished
     assert (fast.steps, fast.rhs_evaluations) == (slow.steps, slow.rhs_evaluations)
     np.testing.assert_array_equal(fast.t, slow.t)

@@ -1,5 +1,6 @@
-"""Tests for lzeebe.runtime.simulate and `lzeebe simulate`: what a run leaves behind, the physics it
-must respect (equations.md sections 8 and 9), early stops, the command line, RK4-Gill."""
+"""Tests for ``lzeebe.simulate`` (lzeebe.runtime.run) and `lzeebe simulate`: what a run leaves
+behind, the run in memory, the physics it must respect (equations.md sections 8 and 9), early
+stops, the command line, RK4-Gill."""
 
 import json
 import math
@@ -13,11 +14,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from lzeebe.runtime import outputs
-from lzeebe.runtime import simulate as sim
-from lzeebe.runtime.outputs import PLOT_FILES, read_trajectory_csv
-from lzeebe.runtime.scenario import load_scenario
-from lzeebe.runtime.simulate import simulate
+import lzeebe
+from lzeebe.runtime import cvodes, outputs, plots, rk4gill
+from lzeebe.runtime import run as run_module
+from lzeebe.runtime.plots import PLOT_FILES
 
 REPO = Path(__file__).resolve().parents[2]
 SCENARIOS = REPO / "scenarios"
@@ -95,13 +95,15 @@ CONSERVATIVE = [
 # --------------------------------------------------------------------------------------------
 
 
-class Run:
-    """The files one run left behind, read back."""
+class Saved:
+    """The files one run left behind, read back; ``run`` is the :class:`lzeebe.Run` that
+    wrote them (None for a run of the command line), ``summary`` its in-memory summary."""
 
-    def __init__(self, out: Path, summary: dict):
+    def __init__(self, out: Path, run: lzeebe.Run | None = None):
         self.out = out
-        self.summary = summary
-        self.columns, self.data = read_trajectory_csv(out / "trajectory.csv")
+        self.run = run
+        self.summary = run.summary if run is not None else {}
+        self.columns, self.data = lzeebe.read_trajectory_csv(out / "trajectory.csv")
         self.params = json.loads((out / "params.json").read_text())
         self.summary_file = json.loads((out / "summary.json").read_text())
 
@@ -120,17 +122,16 @@ class Run:
         return self.params["derived"]["orbital_rate_rad_s"]
 
 
-def run_case(tmp_path: Path, case: str, overrides=(), tag: str = "run") -> Run:
-    scenario = load_scenario(SCENARIOS / f"{case}.toml", list(overrides))
+def run_case(tmp_path: Path, case: str, overrides=(), tag: str = "run") -> Saved:
+    scenario = lzeebe.load_scenario(SCENARIOS / f"{case}.toml", list(overrides))
     out = tmp_path / tag
-    summary = simulate(scenario, out, quiet=True)
-    return Run(out, summary)
+    return Saved(out, lzeebe.simulate(scenario, out=out))
 
 
 @pytest.fixture
 def no_plots(monkeypatch):
     """Skip the plots (about a second a run) in tests that only read the numbers."""
-    monkeypatch.setattr(outputs, "plot_run", lambda *a, **k: [])
+    monkeypatch.setattr(plots, "plot_run", lambda *a, **k: [])
 
 
 def expected_output_times(t_end: float, step: float) -> np.ndarray:
@@ -139,7 +140,7 @@ def expected_output_times(t_end: float, step: float) -> np.ndarray:
     return t if t_end - t[-1] < 1e-9 * max(1.0, t_end) else np.append(t, t_end)
 
 
-def group_relative_difference(a: Run, b: Run) -> dict:
+def group_relative_difference(a: Saved, b: Saved) -> dict:
     """max |a − b| per quantity group, relative to the largest |b| of that group."""
     out = {}
     for g, names in GROUPS.items():
@@ -187,6 +188,8 @@ def test_short_run_of_each_shipped_case_writes_every_output(tmp_path, case):
     # summary.json
     assert SUMMARY_KEYS <= set(s)
     assert s == json.loads(json.dumps(run.summary))  # the file is what simulate() returned
+    assert p == json.loads(json.dumps(run.run.params))
+    np.testing.assert_array_equal(run.data, run.run.array)
     assert s["finished"] is True and s["stopped_reason"] is None
     assert s["t_end_s"] == pytest.approx(0.2 * period, rel=1e-12)
     assert isinstance(s["steps"], int) and s["steps"] > 10
@@ -216,8 +219,8 @@ def test_short_run_of_each_shipped_case_writes_every_output(tmp_path, case):
     assert np.max(np.abs(slope - q_rate[1:-1])) <= 0.03 * np.max(np.abs(q_rate))
     np.testing.assert_allclose(s["final_theta_rad"], run.data[-1, 1:4], rtol=1e-15)
     # the start is the scenario's
-    sc = load_scenario(path)
-    np.testing.assert_allclose(run.data[0, 1:4], np.radians(sc["initial"]["theta_deg"]), atol=1e-15)
+    sc = lzeebe.load_scenario(path)
+    np.testing.assert_allclose(run.data[0, 1:4], np.radians(sc.initial.theta_deg), atol=1e-15)
     if case == "case2a":
         assert not np.any(run["in_shadow"])  # the Sun is normal to the orbit plane
     else:
@@ -228,7 +231,7 @@ def test_short_run_of_each_shipped_case_writes_every_output(tmp_path, case):
         file_keys = set(tomllib.load(f))
     assert set(p) == file_keys | {"derived"}
     assert {k: v for k, v in p.items() if k != "derived"} == json.loads(
-        json.dumps(load_scenario(path, ["run.orbits=0.2"]))
+        json.dumps(lzeebe.load_scenario(path, ["run.orbits=0.2"]).to_dict())
     )
     d = p["derived"]
     assert d["orbital_rate_rad_s"] == pytest.approx(1.04907e-3, rel=1e-5)
@@ -249,6 +252,67 @@ def test_short_run_of_each_shipped_case_writes_every_output(tmp_path, case):
         data = (run.out / name).read_bytes()
         assert data[:8] == PNG_SIGNATURE and len(data) > 1000
     assert_no_temp_files(run.out)
+
+
+# --------------------------------------------------------------------------------------------
+# The run in memory
+# --------------------------------------------------------------------------------------------
+
+
+def test_simulate_without_out_writes_nothing_and_its_table_is_what_save_writes(
+    tmp_path, monkeypatch
+):
+    cwd = tmp_path / "cwd"
+    cwd.mkdir()
+    monkeypatch.chdir(cwd)
+    sc = lzeebe.load_scenario("case2b", ["run.orbits=0.05"])
+    written = []
+
+    def no_write(path, *args, **kwargs):
+        written.append(str(path))
+        raise AssertionError(f"simulate() without out wrote {path}")
+
+    def no_folder(out):
+        written.append(str(out))
+        raise AssertionError(f"simulate() without out made the folder {out}")
+
+    with monkeypatch.context() as m:  # every file a run writes goes through _atomic_write
+        m.setattr(outputs, "_atomic_write", no_write)
+        m.setattr(plots, "_atomic_write", no_write)
+        m.setattr(run_module, "writable_folder", no_folder)
+        run = lzeebe.simulate(sc)
+    assert written == [] and list(cwd.iterdir()) == []
+    assert run.finished and run.summary["finished"] and run.summary["stopped_reason"] is None
+    assert "csv_wall_s" not in run.summary and "plot_wall_s" not in run.summary
+
+    # the table: exactly the trajectory.csv columns, one row per output instant
+    table = run.table
+    assert list(table.columns) == lzeebe.trajectory_columns(3) == INTERFACE_COLUMNS_3
+    assert run.columns == INTERFACE_COLUMNS_3
+    assert all(dt == np.float64 for dt in table.dtypes)
+    np.testing.assert_array_equal(table.to_numpy(), run.array)
+    want_t = expected_output_times(sc.duration_s, sc.run.output_step_s)
+    np.testing.assert_allclose(table["t_s"], want_t, rtol=0, atol=1e-9)
+    assert len(run.integration.t) == len(table)
+    np.testing.assert_array_equal(table["t_s"], run.integration.t)
+    assert run.summary["max_tip_deflection_m"] > 0
+
+    # ... and what save() writes is that table, the params and the summary
+    compute = run.summary["compute_wall_s"]
+    saved = Saved(run.save(tmp_path / "saved"), run)
+    assert saved.out == tmp_path / "saved" and list(cwd.iterdir()) == []
+    assert saved.columns == list(table.columns)
+    np.testing.assert_array_equal(saved.data, table.to_numpy())  # full precision, bit for bit
+    assert saved.params == json.loads(json.dumps(run.params))
+    scenario_part = {k: v for k, v in saved.params.items() if k != "derived"}
+    assert scenario_part == json.loads(json.dumps(sc.to_dict()))
+    assert saved.summary_file == json.loads(json.dumps(run.summary))
+    s = saved.summary_file
+    assert s["compute_wall_s"] == compute
+    assert s["total_wall_s"] == pytest.approx(compute + s["csv_wall_s"] + s["plot_wall_s"])
+    for name in PLOT_FILES:
+        assert (saved.out / name).read_bytes()[:8] == PNG_SIGNATURE
+    assert_no_temp_files(saved.out)
 
 
 # --------------------------------------------------------------------------------------------
@@ -413,8 +477,8 @@ class _FailingIntegrators:
 
 
 def _interrupted_case1(tmp_path, monkeypatch, exc):
-    wrapper = _FailingIntegrators(sim.ca.integrator, exc, on_call=3)
-    monkeypatch.setattr(sim.ca, "integrator", wrapper)
+    wrapper = _FailingIntegrators(cvodes.ca.integrator, exc, on_call=3)
+    monkeypatch.setattr(cvodes.ca, "integrator", wrapper)
     try:
         run = run_case(tmp_path, "case1", ["run.orbits=1.5"])
     except KeyboardInterrupt:  # would otherwise end the whole pytest session
@@ -424,7 +488,7 @@ def _interrupted_case1(tmp_path, monkeypatch, exc):
     return run, wrapper
 
 
-def _assert_partial(run: Run, wrapper: _FailingIntegrators) -> None:
+def _assert_partial(run: Saved, wrapper: _FailingIntegrators) -> None:
     s = run.summary_file
     assert s["finished"] is False
     # every output instant up to the end of the second (last good) segment, nothing after it
@@ -534,7 +598,7 @@ def test_rk4_gill_euler_form_stops_near_theta1_90_degrees(tmp_path, no_plots):
 
 
 def test_rk4_gill_interrupted_run_leaves_a_partial_result(tmp_path, monkeypatch, no_plots):
-    real = sim.rk4gill_integrate
+    real = rk4gill.integrate
 
     def interrupted(rhs, *args, **kwargs):
         calls = {"n": 0}
@@ -547,7 +611,7 @@ def test_rk4_gill_interrupted_run_leaves_a_partial_result(tmp_path, monkeypatch,
 
         return real(rhs_then_ctrl_c, *args, **kwargs)
 
-    monkeypatch.setattr(sim, "rk4gill_integrate", interrupted)
+    monkeypatch.setattr(rk4gill, "integrate", interrupted)
     try:
         run = run_case(tmp_path, "case2b", ["run.orbits=0.05", 'run.integrator="rk4-gill"'])
     except KeyboardInterrupt:
@@ -612,7 +676,7 @@ def test_cli_overrides_take_effect(tmp_path):
     )
     assert res.returncode == 0, res.stderr
     assert "finished" in res.stdout and str(out) in res.stdout  # not quiet: one line of news
-    run = Run(out, {})
+    run = Saved(out)
     period = 2 * math.pi / run.omega_orbit
     assert run.summary_file["t_end_s"] == pytest.approx(0.03 * period, rel=1e-12)
     assert run.params["run"]["orbits"] == 0.03
@@ -639,28 +703,74 @@ def test_cli_default_output_folder_is_runs_name(tmp_path):
 
 
 def test_cli_generated_model_with_an_unknown_parameter_is_a_message(tmp_path, monkeypatch, capsys):
-    from lzeebe.cli import build_parser
+    from lzeebe.cli import main
     from lzeebe.manifest import GENERATED_DIR
 
     gen = tmp_path / "generated"
     shutil.copytree(GENERATED_DIR / "booms3", gen / "booms3")
     manifest_path = gen / "booms3" / "manifest.json"
     manifest = json.loads(manifest_path.read_text())
-    manifest["parameters"].append({"name": "warp_factor"})  # manifest.json is not hashed
+    # a well-formed entry the runtime has no value for (manifest.json itself is not hashed)
+    manifest["parameters"].append({"name": "warp_factor", "unit": "-", "meaning": "made up"})
     manifest_path.write_text(json.dumps(manifest))
-    real = sim.load_model
+    real = run_module.load_model
 
-    def load_model(n, form="quaternion", backend="auto", generated_dir=None, keys=None):
-        return real(n, form, backend="serialized", generated_dir=gen, keys=keys)
+    def load_model(n, form="quaternion", *, backend="auto", generated_dir=None, **kwargs):
+        return real(n, form, backend="serialized", generated_dir=gen, **kwargs)
 
-    monkeypatch.setattr(sim, "load_model", load_model)
-    args = build_parser().parse_args(
-        ["simulate", str(SCENARIOS / "case2b.toml"), "--out", str(tmp_path / "o"), "--quiet"]
-    )
-    code = sim.run_command(args)
+    monkeypatch.setattr(run_module, "load_model", load_model)
+    with pytest.raises(SystemExit) as exit_:
+        main(["simulate", str(SCENARIOS / "case2b.toml"), "--out", str(tmp_path / "o"), "--quiet"])
     err = capsys.readouterr().err
-    assert code == 2
+    assert exit_.value.code == 2
     assert "warp_factor" in err and "lzeebe derive" in err
+    assert "Traceback" not in err
+
+
+@pytest.mark.skipif(not Path("/proc").is_dir(), reason="needs /proc (Linux)")
+def test_cli_unwritable_output_folder_is_exit_2_with_a_message(tmp_path):
+    res = run_cli(SCENARIOS / "case2b.toml", "--out", "/proc/x", "--orbits", "0.02")
+    assert res.returncode == 2, res.stderr
+    assert "/proc/x" in res.stderr and "cannot be written" in res.stderr
+    assert "Traceback" not in res.stderr and "Traceback" not in res.stdout
+    assert res.stdout == ""  # no line of news: nothing ran
+    assert not Path("/proc/x").exists()
+
+
+@pytest.mark.parametrize("where", ["a file", "a file/run"])
+def test_unwritable_output_folder_is_refused_before_anything_is_integrated(
+    tmp_path, monkeypatch, capsys, where
+):
+    (tmp_path / "a file").write_text("not a folder")
+    out = tmp_path / where
+    calls = []
+
+    def spy(name):
+        def called(*args, **kwargs):
+            calls.append(name)
+            raise AssertionError(f"{name} was called for an unwritable output folder")
+
+        return called
+
+    monkeypatch.setattr(lzeebe.Cvodes, "integrate", spy("Cvodes.integrate"))
+    monkeypatch.setattr(lzeebe.RK4Gill, "integrate", spy("RK4Gill.integrate"))
+    monkeypatch.setattr(run_module, "load_model", spy("load_model"))
+    sc = lzeebe.load_scenario("case2b", ["run.orbits=0.02"])
+    with pytest.raises(lzeebe.OutputError) as exc:
+        lzeebe.simulate(sc, out=out)
+    assert str(out) in str(exc.value) and "cannot be written" in str(exc.value)
+
+    from lzeebe.cli import main
+
+    with pytest.raises(SystemExit) as exit_:
+        main(["simulate", "case2b", "--out", str(out), "--orbits", "0.02"])
+    err = capsys.readouterr()
+    assert exit_.value.code == 2
+    assert err.err.startswith("lzeebe simulate: ") and str(out) in err.err
+    assert "Traceback" not in err.err and err.out == ""
+    assert calls == []
+    assert (tmp_path / "a file").read_text() == "not a folder"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a file"]
 
 
 # --------------------------------------------------------------------------------------------
@@ -680,12 +790,12 @@ def test_four_booms_give_columns_that_follow_the_count(tmp_path, no_plots):
     path = tmp_path / "four.toml"
     path.write_text(text[:first] + booms + text[env:])
     q0 = [0.1, 0, 0, 0, 0, 0, 0, 0.05]
-    scenario = load_scenario(
+    scenario = lzeebe.load_scenario(
         path, ["run.duration_s=100", f"initial.q={q0}", f"initial.q_rate={[0] * 8}"]
     )
-    simulate(scenario, tmp_path / "out", quiet=True)
-    run = Run(tmp_path / "out", {})
-    assert run.columns == outputs.trajectory_columns(4)
+    run = Saved(tmp_path / "out", lzeebe.simulate(scenario, out=tmp_path / "out"))
+    assert run.columns == lzeebe.trajectory_columns(4)
+    assert list(run.run.table.columns) == run.columns
     assert run.columns[7:15] == [f"q{k}" for k in range(1, 9)]
     assert run.columns[-10:-2] == [f"tip_{c}{i}_m" for i in range(1, 5) for c in "vw"]
     assert len(run.params["derived"]["booms"]) == 4
@@ -713,3 +823,26 @@ def test_rk4_gill_agrees_with_cvodes(tmp_path, no_plots, case):
     assert max(diff.values()) < 1e-6
     # a real motion was compared: the booms swing
     assert np.max(np.abs(cv.block(GROUPS["q_rate"]))) > 1e-4
+
+
+def test_rk4_gill_fixed_step_takes_that_step_with_four_evaluations_each(tmp_path, no_plots):
+    # 300 s inside case 2B's first shadow interval: no switch to land on, so every step is h
+    sc = lzeebe.load_scenario(SCENARIOS / "case2b.toml", ["run.duration_s=300"])
+    assert lzeebe.SunlitSchedule.for_spacecraft(lzeebe.Spacecraft.from_scenario(sc)).switches == []
+    runs = {}
+    for h in (0.5, 1.0):
+        run = lzeebe.simulate(sc, integrator=lzeebe.RK4Gill(adaptive=False, step_s=h))
+        s = run.summary
+        assert s["finished"] and s["integrator"] == "rk4-gill"
+        assert s["steps"] == round(300.0 / h)
+        assert s["rhs_evaluations"] == 4 * s["steps"]
+        np.testing.assert_allclose(run.table["t_s"], expected_output_times(300.0, 10.0), atol=1e-9)
+        runs[h] = run
+    # the adaptive form of the same integrator doubles its steps: 12 evaluations an attempt
+    adaptive = lzeebe.simulate(sc, integrator=lzeebe.RK4Gill(step_s=1.0)).summary
+    assert adaptive["finished"] and adaptive["rhs_evaluations"] >= 12 * adaptive["steps"]
+    assert adaptive["rhs_evaluations"] % 12 == 0
+    # and it is the same motion: fourth order, so halving h shrinks the error about 16 times
+    ref = lzeebe.simulate(sc, integrator=lzeebe.Cvodes(rtol=1e-12, atol=1e-15)).array
+    err = {h: np.max(np.abs(r.array[:, 1:-2] - ref[:, 1:-2])) for h, r in runs.items()}
+    assert err[0.5] < err[1.0] / 8 and err[1.0] < 1e-6 * np.max(np.abs(ref[:, 1:-2]))
