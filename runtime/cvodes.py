@@ -17,6 +17,7 @@ import numpy as np
 from .integrators import (
     EULER_CHECK_S,
     EULER_LIMIT_RAD,
+    Collector,
     Integration,
     euler_limit_message,
     interrupted_message,
@@ -60,7 +61,7 @@ def ode_function(model: Model) -> ca.Function:
 class _Spans:
     """CVODES over one span at a time; counts steps, evaluations and its own wall time."""
 
-    def __init__(self, model: Model, p: np.ndarray, opts: dict):
+    def __init__(self, model: Model, p: np.ndarray, opts: dict):  # noqa: D107
         self.pvec = np.asarray(p, dtype=float)
         x = ca.MX.sym("x", model.nx)
         t = ca.MX.sym("t")
@@ -111,13 +112,17 @@ class Cvodes:
             "disable_internal_warnings": bool(self.quiet),
         }
 
-    def integrate(self, model, p, x0, schedule, progress=None) -> Integration:
+    def integrate(
+        self, model, p, x0, schedule, progress=None, sink=None, block_rows=1
+    ) -> Integration:
+        w0 = time.perf_counter()
         cv = _Spans(model, p, self.options())
         th1 = model.layout.attitude.start  # θ1's index (Euler form)
         euler = model.form == "euler"
-        ts, xs, nus = [schedule.t_out[0]], [np.asarray(x0, dtype=float)], [schedule.nu(0.0)]
+        rows = Collector(model.nx, sink, block_rows)
+        rows.add(schedule.t_out[0], np.asarray(x0, dtype=float), schedule.nu(0.0))
         reason = None
-        xcur = xs[0]
+        xcur = np.asarray(x0, dtype=float)
 
         def accept(grid, is_output, xf, nu):
             """Keep the output instants of (grid, xf); return a reason to stop, or None."""
@@ -127,9 +132,7 @@ class Cvodes:
                 if not np.all(np.isfinite(xx)):
                     return f"the state became non-finite near t = {tt:.6g} s"
                 if keep:
-                    ts.append(float(tt))
-                    xs.append(xx)
-                    nus.append(nu)
+                    rows.add(tt, xx, nu)
             return None
 
         try:
@@ -152,17 +155,8 @@ class Cvodes:
                 if progress is not None:
                     progress(seg.tb)
         except KeyboardInterrupt:
-            reason = interrupted_message(ts[-1])
-        return Integration(
-            np.array(ts),
-            np.array(xs),
-            np.array(nus),
-            reason is None,
-            reason,
-            cv.steps,
-            cv.nfev,
-            cv.wall,
-        )
+            reason = interrupted_message(rows.last[0])
+        return rows.result(reason, cv.steps, cv.nfev, time.perf_counter() - w0)
 
     @staticmethod
     def _redo(cv, seg, grid, is_output, x0, accept, exc) -> str:

@@ -35,11 +35,81 @@ EULER_LIMIT_RAD = math.radians(EULER_LIMIT_DEG)
 EULER_CHECK_S = 5.0  # the Euler form is checked against EULER_LIMIT_RAD at least this often
 
 Progress = Callable[[float], None]
+Sink = Callable[[np.ndarray, np.ndarray, np.ndarray], None]  # (t, x, ν) of a block of instants
+
+
+class Collector:
+    """The output instants an integrator reaches: kept in memory (no sink), or handed to
+    ``sink(t, x, ν)`` in blocks of at least ``block_rows`` instants (and at the end), keeping
+    only the last. Times the sink, so that the integration's wall time can leave it out. A sink
+    that raises (Ctrl-C) leaves its block buffered: :meth:`flush` hands it over again."""
+
+    def __init__(self, nx: int, sink: Sink | None = None, block_rows: int = 1):
+        self.nx, self.sink, self.block_rows = nx, sink, max(1, int(block_rows))
+        self._t: list[float] = []
+        self._x: list[np.ndarray] = []
+        self._nu: list[float] = []
+        self.rows = 0
+        self.sink_wall_s = 0.0
+        self.last: tuple[float, np.ndarray, float] | None = None
+
+    def add(self, t: float, x: np.ndarray, nu: float) -> None:
+        self._t.append(float(t))
+        self._x.append(np.array(x, dtype=float, copy=True))
+        self._nu.append(float(nu))
+        self.rows += 1
+        self.last = (self._t[-1], self._x[-1], self._nu[-1])
+        if self.sink is not None and len(self._t) >= self.block_rows:
+            self.flush()
+
+    def arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        return (
+            np.array(self._t),
+            np.array(self._x).reshape(len(self._x), self.nx),
+            np.array(self._nu),
+        )
+
+    def flush(self) -> None:
+        """Hand the buffered instants to the sink (nothing without a sink or a buffer)."""
+        if self.sink is None or not self._t:
+            return
+        w0 = time.perf_counter()
+        try:
+            self.sink(*self.arrays())
+            self._t, self._x, self._nu = [], [], []
+        finally:
+            self.sink_wall_s += time.perf_counter() - w0
+
+    def result(self, finished_reason: str | None, steps: int, nfev: int, wall: float):
+        """The Integration: every instant (no sink) or the last one (sink)."""
+        if self.sink is not None:
+            self.flush()
+            t, x, nu = (
+                (np.array([self.last[0]]), self.last[1][None, :], np.array([self.last[2]]))
+                if self.last is not None
+                else (np.array([]), np.zeros((0, self.nx)), np.array([]))
+            )
+        else:
+            t, x, nu = self.arrays()
+        return Integration(
+            t,
+            x,
+            nu,
+            finished_reason is None,
+            finished_reason,
+            steps,
+            nfev,
+            wall - self.sink_wall_s,
+            self.rows,
+            self.sink_wall_s,
+        )
 
 
 @dataclass(frozen=True, eq=False)
 class Integration:
-    """States at the output instants reached: ``t`` (n,), ``x`` (n, nx), ``nu`` (n,)."""
+    """States at the output instants reached: ``t`` (n,), ``x`` (n, nx), ``nu`` (n,); with a
+    sink, only the last instant (the sink had them all). ``wall_s`` is the integration loop's
+    time without the sink's, ``sink_wall_s`` the sink's."""
 
     t: np.ndarray
     x: np.ndarray
@@ -49,6 +119,8 @@ class Integration:
     steps: int = 0
     rhs_evaluations: int = 0
     wall_s: float = 0.0
+    rows: int = 0  # output instants reached
+    sink_wall_s: float = 0.0
 
 
 class Integrator(Protocol):
@@ -63,7 +135,11 @@ class Integrator(Protocol):
         x0: np.ndarray,
         schedule: SunlitSchedule,
         progress: Progress | None = None,
-    ) -> Integration: ...
+        sink: Sink | None = None,
+        block_rows: int = 1,
+    ) -> Integration:
+        """From x0 at schedule.t_out[0] to the schedule's end; every output instant goes to
+        ``sink`` in blocks of at least ``block_rows`` (or is kept, without a sink)."""
 
 
 def euler_limit_message(theta1: float, t: float) -> str:
@@ -96,7 +172,9 @@ class RK4Gill:
     adaptive: bool = True
     name: str = "rk4-gill"
 
-    def integrate(self, model, p, x0, schedule, progress=None) -> Integration:
+    def integrate(
+        self, model, p, x0, schedule, progress=None, sink=None, block_rows=1
+    ) -> Integration:
         f = model.evaluator("f")
         nu = schedule.nu
         att = model.layout.attitude
@@ -105,14 +183,14 @@ class RK4Gill:
         def rhs(t, y):
             return f(y, t, p, nu(t))
 
-        rows: list[tuple[float, np.ndarray]] = []
+        rows = Collector(model.nx, sink, block_rows)
         stopped: dict = {"reason": None}
 
         def callback(t, y):
             if euler and abs(y[att][0]) > EULER_LIMIT_RAD:
                 stopped["reason"] = euler_limit_message(y[att][0], t)
                 return
-            rows.append((t, np.array(y, copy=True)))
+            rows.add(t, y, nu(t))
             if progress is not None:
                 progress(t)
 
@@ -129,15 +207,11 @@ class RK4Gill:
                 breakpoints=schedule.switches,
                 callback=callback,
                 should_stop=lambda: stopped["reason"],
+                keep=False,
             )
             steps, nfev = out.steps, out.rhs_evaluations
             reason = None if out.finished else (stopped["reason"] or out.message)
         except KeyboardInterrupt:
             steps = nfev = 0
-            reason = interrupted_message(rows[-1][0])
-        wall = time.perf_counter() - w0
-        t = np.array([r[0] for r in rows])
-        x = np.array([r[1] for r in rows]).reshape(len(rows), model.nx)
-        return Integration(
-            t, x, np.asarray(nu(t), dtype=float), reason is None, reason, steps, nfev, wall
-        )
+            reason = interrupted_message(rows.last[0] if rows.last else 0.0)
+        return rows.result(reason, steps, nfev, time.perf_counter() - w0)

@@ -25,9 +25,11 @@ from typing import IO, Any
 import numpy as np
 
 __all__ = [
+    "TrajectoryCsvWriter",
     "atomic_write_bytes",
     "atomic_write_json",
     "atomic_write_text",
+    "format_rows",
     "read_trajectory_csv",
     "to_jsonable",
     "write_trajectory_csv",
@@ -168,32 +170,90 @@ def _format_flag(v: float) -> str:
     return str(int(round(v))) if math.isfinite(v) else repr(v)
 
 
-def write_trajectory_csv(path: Path, columns: list[str], data: np.ndarray) -> None:
-    """Write ``trajectory.csv`` atomically: header row, then one row per instant.
-
-    Floats are written with :func:`repr` (the shortest string that reads back to the same double,
-    i.e. full precision); ``in_shadow`` is written as the integers 0/1.
-    """
+def _checked_columns(columns) -> list[str]:
     columns = [str(c) for c in columns]
     for c in columns:
         if not c or any(ch in c for ch in ',"\r\n'):
             raise ValueError(f"invalid column name {c!r}")
     if len(set(columns)) != len(columns):
         raise ValueError("duplicate column names")
+    return columns
+
+
+def format_rows(columns: Sequence[str], data: np.ndarray) -> str:
+    """Complete CSV lines (each ending in a newline) for the rows of ``data``: floats with
+    :func:`repr` (the shortest string that reads back to the same double), ``in_shadow`` as the
+    integers 0/1."""
     table = _as_table(columns, data)
     formatted = []
     for j, name in enumerate(columns):
         values = table[:, j].tolist()
         fmt = _format_flag if name == "in_shadow" else repr
         formatted.append(list(map(fmt, values)))
-    lines = [",".join(columns)]
-    lines.extend(map(",".join, zip(*formatted, strict=True)))
-    atomic_write_text(Path(path), "\n".join(lines) + "\n")
+    return "".join(line + "\n" for line in map(",".join, zip(*formatted, strict=True)))
+
+
+def write_trajectory_csv(path: Path, columns: list[str], data: np.ndarray) -> None:
+    """Write ``trajectory.csv`` atomically: header row, then one row per instant (as
+    :func:`format_rows`)."""
+    columns = _checked_columns(columns)
+    text = ",".join(columns) + "\n" + format_rows(columns, data)
+    atomic_write_text(Path(path), text)
+
+
+class TrajectoryCsvWriter:
+    """``trajectory.csv`` written as the run goes: the header at once, then blocks of complete
+    rows, each block one ``write`` of whole lines followed by an fsync. A process killed at any
+    moment (Ctrl-C, ``kill -9``, out of memory) leaves a file whose rows all parse, holding every
+    block written before; a power cut loses at most the block being written (a reader drops a
+    torn last line: :func:`read_trajectory_csv`).
+
+    >>> with TrajectoryCsvWriter(path, columns) as w:
+    ...     w.append(block)            # (rows, len(columns)) floats
+    """
+
+    def __init__(self, path: Path, columns: Sequence[str]):
+        self.path = Path(path)
+        self.columns = _checked_columns(columns)
+        self.rows = 0
+        self._fd = os.open(self.path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o666)
+        self._write((",".join(self.columns) + "\n").encode("utf-8"))
+
+    def _write(self, data: bytes) -> None:
+        view = memoryview(data)
+        while view:
+            view = view[os.write(self._fd, view) :]
+        os.fsync(self._fd)
+
+    def append(self, block: np.ndarray) -> None:
+        """Write the rows of ``block`` (nothing for an empty block)."""
+        table = _as_table(self.columns, block)
+        if len(table):
+            self._write(format_rows(self.columns, table).encode("utf-8"))
+            self.rows += len(table)
+
+    def close(self) -> None:
+        if self._fd is not None:
+            os.close(self._fd)
+            self._fd = None
+            _fsync_dir(self.path.parent)
+
+    def __enter__(self) -> TrajectoryCsvWriter:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
 
 
 def read_trajectory_csv(path: Path | str) -> tuple[list[str], np.ndarray]:
-    """Read a ``trajectory.csv``: the header and a float array of shape (rows, columns)."""
+    """Read a ``trajectory.csv``: the header and a float array of shape (rows, columns).
+
+    A last line without its newline (a write torn by a power cut) is dropped; any other
+    malformed line is a ValueError naming the file and the line.
+    """
     text = Path(path).read_text(encoding="utf-8")
+    if text and not text.endswith("\n"):
+        text = text[: text.rfind("\n") + 1]
     lines = [ln for ln in text.splitlines() if ln.strip()]
     if not lines:
         raise ValueError(f"{path}: empty file, no header row")

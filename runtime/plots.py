@@ -15,7 +15,7 @@ import numpy as np
 
 from .outputs import _as_table, _atomic_write
 
-__all__ = ["PLOT_FILES", "plot_run"]
+__all__ = ["PLOT_FILES", "Envelope", "plot_envelope", "plot_run"]
 
 #: File names written by :func:`plot_run`, in the order it returns them.
 PLOT_FILES = ("angles.png", "angular_velocity.png", "tip_deflections.png", "jacobi.png")
@@ -37,6 +37,69 @@ def _boom_count(columns: Sequence[str]) -> int:
     while f"tip_v{n + 1}_m" in columns and f"tip_w{n + 1}_m" in columns:
         n += 1
     return n
+
+
+class Envelope:
+    """What the plots need of a trajectory, gathered block by block in bounded memory.
+
+    Up to ``raw_limit`` rows are kept as they are (the plot draws every instant); past that the
+    rows are binned over [0, t_end] into ``bins`` equal spans holding each column's minimum and
+    maximum, drawn as a band: the figure holds no more points than it has pixels across, and no
+    peak disappears.
+    """
+
+    def __init__(self, columns: Sequence[str], t_end_s: float, bins: int = 1200, raw_limit=4000):
+        self.columns = list(columns)
+        self.t_end = float(t_end_s)
+        self.bins, self.raw_limit = int(bins), int(raw_limit)
+        self._raw: list[np.ndarray] | None = []
+        self._raw_rows = 0
+        self.lo = self.hi = self.t_lo = self.t_hi = None
+        self.first: np.ndarray | None = None
+
+    @classmethod
+    def of_table(cls, columns: Sequence[str], data: np.ndarray, **kw) -> Envelope:
+        table = _as_table(list(columns), data)
+        t_end = float(table[-1, 0]) if len(table) else 0.0
+        env = cls(columns, t_end, **kw)
+        env.add(table)
+        return env
+
+    def add(self, block: np.ndarray) -> None:
+        block = _as_table(self.columns, block)
+        if not len(block):
+            return
+        if self.first is None:
+            self.first = block[0].copy()
+        if self._raw is not None:
+            self._raw.append(block.copy())
+            self._raw_rows += len(block)
+            if self._raw_rows <= self.raw_limit:
+                return
+            block, self._raw = np.vstack(self._raw), None
+            n = len(self.columns)
+            self.lo = np.full((self.bins, n), np.inf)
+            self.hi = np.full((self.bins, n), -np.inf)
+            self.t_lo = np.full(self.bins, np.inf)
+            self.t_hi = np.full(self.bins, -np.inf)
+        scale = self.bins / self.t_end if self.t_end > 0 else 0.0
+        k = np.clip((block[:, 0] * scale).astype(np.int64), 0, self.bins - 1)
+        np.minimum.at(self.lo, k, block)
+        np.maximum.at(self.hi, k, block)
+        np.minimum.at(self.t_lo, k, block[:, 0])
+        np.maximum.at(self.t_hi, k, block[:, 0])
+
+    @property
+    def binned(self) -> bool:
+        return self._raw is None
+
+    def series(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(t, lo, hi): every row (lo is hi) or one per non-empty bin (t at its middle)."""
+        if self._raw is not None:
+            table = np.vstack(self._raw) if self._raw else np.empty((0, len(self.columns)))
+            return table[:, 0], table, table
+        full = np.isfinite(self.t_lo)
+        return 0.5 * (self.t_lo[full] + self.t_hi[full]), self.lo[full], self.hi[full]
 
 
 class _Plotter:
@@ -72,8 +135,22 @@ class _Plotter:
         axes[-1].set_xlabel("time [orbits]")
         return fig, axes
 
-    def line(self, ax, y: np.ndarray, label: str | None = None, **kw) -> None:
-        ax.plot(self.t, y, label=label, marker=self.marker, linewidth=1.1, **kw)
+    def line(self, ax, y, label: str | None = None, **kw) -> None:
+        """A curve (``y`` an array) or, binned, a band between ``y = (lo, hi)``."""
+        lo, hi = y
+        if lo is hi:
+            ax.plot(self.t, lo, label=label, marker=self.marker, linewidth=1.1, **kw)
+        else:
+            ax.fill_between(
+                self.t,
+                lo,
+                hi,
+                label=label,
+                linewidth=0.6,
+                edgecolor=kw.get("color"),
+                facecolor=kw.get("color"),
+                alpha=0.8,
+            )
 
     @staticmethod
     def legend(ax) -> None:
@@ -107,15 +184,16 @@ def plot_run(
     ``columns``/``data`` are as in ``trajectory.csv`` (columns looked up by name, the boom count
     taken from the ``tip_v{i}_m``/``tip_w{i}_m`` columns); ``shadow_intervals`` are
     ``(t_enter_s, t_exit_s)`` pairs. Time is shown in orbits, ``t_s / orbital_period_s``. Data with
-    zero or one rows gives (nearly empty) plots rather than an error.
+    zero or one rows gives (nearly empty) plots rather than an error. A long table is drawn as
+    min/max bands (:class:`Envelope`).
     """
-    out_dir = Path(out_dir)
     columns = list(columns)
-    period = float(orbital_period_s)
-    if not (math.isfinite(period) and period > 0.0):
-        raise ValueError(f"orbital_period_s must be positive and finite, got {orbital_period_s!r}")
-    table = _as_table(columns, data)
-    n_booms = _boom_count(columns)
+    _check_columns(columns)
+    envelope = Envelope.of_table(columns, _as_table(columns, data))
+    return plot_envelope(out_dir, name, envelope, orbital_period_s, shadow_intervals)
+
+
+def _check_columns(columns: list[str]) -> None:
     needed = [
         "t_s",
         "theta1_rad",
@@ -129,31 +207,50 @@ def plot_run(
     missing = [c for c in needed if c not in columns]
     if missing:
         raise ValueError(f"plot_run: missing columns {missing}")
+
+
+def plot_envelope(
+    out_dir: Path,
+    name: str,
+    envelope: Envelope,
+    orbital_period_s: float,
+    shadow_intervals: Sequence[tuple[float, float]],
+) -> list[Path]:
+    """The four run plots of what an :class:`Envelope` gathered (see :func:`plot_run`)."""
+    out_dir = Path(out_dir)
+    columns = envelope.columns
+    period = float(orbital_period_s)
+    if not (math.isfinite(period) and period > 0.0):
+        raise ValueError(f"orbital_period_s must be positive and finite, got {orbital_period_s!r}")
+    _check_columns(columns)
+    n_booms = _boom_count(columns)
     shadows = [
         (float(a) / period, float(b) / period)
         for a, b in shadow_intervals
         if math.isfinite(float(a)) and math.isfinite(float(b))
     ]
+    t, lo_table, hi_table = envelope.series()
 
-    def col(nm: str) -> np.ndarray:
-        return _column(columns, table, nm)
+    def col(nm: str, scale=lambda v: v):
+        j = columns.index(nm)
+        lo = scale(lo_table[:, j])
+        return (lo, lo) if lo_table is hi_table else (lo, scale(hi_table[:, j]))
 
-    p = _Plotter(str(name), col("t_s") / period, shadows)
+    p = _Plotter(str(name), t / period, shadows)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = []
-
     # Angles (unwrapped), one panel each: theta1 may run through whole turns while the others stay
     # small, so a shared axis would flatten them.
     fig, axes = p.figure(3, "attitude angles", tall=True)
     for k, ax in enumerate(axes, start=1):
-        p.line(ax, np.degrees(col(f"theta{k}_rad")), color=f"C{k - 1}")
+        p.line(ax, col(f"theta{k}_rad", np.degrees), color=f"C{k - 1}")
         ax.set_ylabel(rf"$\theta_{k}$ [deg]")
     p.legend(axes[0])
     paths.append(p.save(fig, out_dir / PLOT_FILES[0]))
 
     fig, axes = p.figure(3, "angular velocity (body components)", tall=True)
     for k, (ax, comp) in enumerate(zip(axes, "xyz", strict=True)):
-        p.line(ax, np.degrees(col(f"omega_{comp}_rad_s")), color=f"C{k}")
+        p.line(ax, col(f"omega_{comp}_rad_s", np.degrees), color=f"C{k}")
         ax.set_ylabel(rf"$\omega_{comp}$ [deg/s]")
     p.legend(axes[0])
     paths.append(p.save(fig, out_dir / PLOT_FILES[1]))
@@ -174,13 +271,13 @@ def plot_run(
     p.line(axes[0], h, color="C0")
     axes[0].set_ylabel("h [J]")
     axes[0].ticklabel_format(axis="y", useOffset=False)
-    finite = h[np.isfinite(h)]
-    h0 = float(finite[0]) if finite.size else math.nan
+    j = columns.index("jacobi_J")
+    h0 = float(envelope.first[j]) if envelope.first is not None else math.nan
     if math.isfinite(h0) and h0 != 0.0:
-        p.line(axes[1], (h - h0) / abs(h0), color="C3")
+        p.line(axes[1], col("jacobi_J", lambda v: (v - h0) / abs(h0)), color="C3")
         axes[1].set_ylabel(r"$(h - h_0)/|h_0|$ [-]")
     else:
-        p.line(axes[1], h - h0, color="C3")
+        p.line(axes[1], col("jacobi_J", lambda v: v - h0), color="C3")
         axes[1].set_ylabel(r"$h - h_0$ [J]")
     p.legend(axes[0])
     paths.append(p.save(fig, out_dir / PLOT_FILES[3]))

@@ -88,12 +88,15 @@ def integrate(
     breakpoints: Iterable[float] = (),
     callback: Callable[[float, np.ndarray], None] | None = None,
     should_stop: Callable[[], str | None] | None = None,
+    keep: bool = True,
 ) -> RK4GillResult:
     """Integrate ``y' = f(t, y)`` from ``t_out[0]``, reporting exactly at the instants ``t_out``.
 
     ``h0`` is the initial (adaptive) or fixed step; ``breakpoints`` are instants where ``f``
     switches discontinuously; ``should_stop()`` is polled after each output and a returned string
-    stops the run with that message. See the module docstring for the method and conventions.
+    stops the run with that message. ``keep=False``: the result holds only the last instant
+    (the callback saw them all), so that memory does not grow with the run. See the module
+    docstring for the method and conventions.
     """
     t_out = np.asarray(t_out, dtype=float).ravel()
     if t_out.size == 0 or np.any(np.diff(t_out) <= 0) or not np.all(np.isfinite(t_out)):
@@ -112,6 +115,9 @@ def integrate(
     ys: list[np.ndarray] = []
 
     def emit(t: float, y: np.ndarray) -> str | None:
+        if not keep:
+            ts.clear()
+            ys.clear()
         ts.append(t)
         ys.append(y.copy())
         if callback is not None:

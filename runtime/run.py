@@ -3,9 +3,15 @@ summary; and :meth:`Run.save`, which writes what a run leaves behind (interface.
 
 from __future__ import annotations
 
+import dataclasses
+import math
 import os
+import shutil
+import signal
 import sys
+import threading
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -19,8 +25,8 @@ from .loader import Model, load_model
 from .schedule import SunlitSchedule
 from .sections import RunSection, Scenario
 from .spacecraft import Spacecraft
-from .summary import run_summary
-from .trajectory import trajectory_columns, trajectory_table
+from .summary import SummaryAccumulator
+from .trajectory import TrajectoryBlocks, trajectory_columns
 
 __all__ = ["OutputError", "Run", "integrator_for", "simulate"]
 
@@ -50,14 +56,70 @@ def writable_folder(out: Path) -> Path:
     return out
 
 
+@contextmanager
+def _interrupt_deferred():
+    """Ctrl-C waits until the block inside is done (a block of rows is written whole), then is
+    raised; only in the main thread, where Python delivers signals."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    caught = []
+    previous = signal.signal(signal.SIGINT, lambda *_: caught.append(True))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    if caught:
+        raise KeyboardInterrupt
+
+
+class _Outputs:
+    """Where the instants an integrator reaches go, block by block: the table rows, the running
+    summary, the plots' envelope, trajectory.csv (with a folder) and, when asked, memory."""
+
+    def __init__(self, craft, model, schedule, out: Path | None, keep: bool):
+        self.blocks = TrajectoryBlocks(craft, model)
+        self.columns = self.blocks.columns
+        self.acc = SummaryAccumulator(model)
+        self.envelope = plots.Envelope(self.columns, schedule.t_end_s)
+        self.writer = None
+        if out is not None:
+            self.writer = outputs.TrajectoryCsvWriter(out / "trajectory.csv", self.columns)
+        self.kept: list[np.ndarray] | None = [] if keep else None
+        self.csv_wall_s = 0.0
+
+    def __call__(self, t: np.ndarray, x: np.ndarray, nu: np.ndarray) -> None:
+        with _interrupt_deferred():
+            block = self.blocks(t, x)
+            if self.writer is not None:
+                w0 = time.perf_counter()
+                self.writer.append(block)
+                self.csv_wall_s += time.perf_counter() - w0
+            self.acc.add(block, x)
+            self.envelope.add(block)
+            if self.kept is not None:
+                self.kept.append(block)
+
+    def array(self) -> np.ndarray | None:
+        if self.kept is None:
+            return None
+        return np.vstack(self.kept) if self.kept else np.zeros((0, len(self.columns)))
+
+    def close(self) -> None:
+        if self.writer is not None:
+            self.writer.close()
+
+
 @dataclass(frozen=True, eq=False)
 class Run:
-    """A finished (or stopped) run held in memory.
+    """A finished (or stopped) run.
 
-    ``table``: a pandas DataFrame with exactly the trajectory.csv columns; ``summary``: the
-    summary.json dict; ``params``: the params.json dict (the scenario as resolved, plus
-    ``derived``). ``integration`` holds the raw states, ``spacecraft`` and ``schedule`` the
-    stages that made them.
+    ``table``: a pandas DataFrame with exactly the trajectory.csv columns (``array``: the same as
+    a float array); ``summary``: the summary.json dict; ``params``: the params.json dict (the
+    scenario as resolved, plus ``derived``). ``integration`` holds the integrator's figures (and
+    the raw states of an in-memory run), ``spacecraft`` and ``schedule`` the stages that made
+    them. A run simulated into a folder (``out=``) keeps its table there, not in memory:
+    ``table`` reads it back from trajectory.csv.
 
     >>> run = lzeebe.simulate(lzeebe.load_scenario("case2b", ["run.orbits=1"]))
     >>> run.summary["finished"], list(run.table.columns[:4])
@@ -71,13 +133,22 @@ class Run:
     schedule: SunlitSchedule
     model: Model
     integration: Integration
-    array: np.ndarray  # the table as a float array, columns as trajectory_columns(n_booms)
     summary: dict
     params: dict
+    in_memory: np.ndarray | None = None  # the table, when it was kept
+    folder: Path | None = None  # where it was written as it was computed
 
     @property
     def columns(self) -> list[str]:
         return trajectory_columns(self.model.n_booms)
+
+    @property
+    def array(self) -> np.ndarray:
+        """The trajectory table as a float array (columns as :attr:`columns`)."""
+        if self.in_memory is not None:
+            return self.in_memory
+        _, data = outputs.read_trajectory_csv(self.folder / "trajectory.csv")
+        return data
 
     @property
     def table(self):
@@ -90,41 +161,47 @@ class Run:
     def finished(self) -> bool:
         return bool(self.summary["finished"])
 
-    def save(self, out, *, compute_wall_s: float | None = None) -> Path:
+    def save(self, out) -> Path:
         """Write trajectory.csv, params.json, summary.json and the plots into ``out``
         (created if needed); returns the folder. Every file is written atomically.
-        summary.json gains ``csv_wall_s``, ``plot_wall_s`` and a ``total_wall_s`` that includes
-        them (and ``run.summary`` with it)."""
+        summary.json gains ``csv_wall_s``, ``plot_wall_s``, ``output_wall_s`` and a
+        ``total_wall_s`` that includes them (and ``run.summary`` with it)."""
         out = writable_folder(out)
+        if self.in_memory is None and self.folder is not None:
+            if out.resolve() != self.folder.resolve():
+                for name in ("params.json", "trajectory.csv", *plots.PLOT_FILES):
+                    shutil.copy2(self.folder / name, out / name)
+                outputs.atomic_write_json(out / "summary.json", self.summary)
+            return out
         w0 = time.perf_counter()
         outputs.atomic_write_json(out / "params.json", self.params)
         outputs.write_trajectory_csv(out / "trajectory.csv", self.columns, self.array)
         csv_wall = time.perf_counter() - w0
         w0 = time.perf_counter()
-        t_last = self.integration.t[-1] if len(self.integration.t) else None
-        shown = [(a, b) for a, b in self.schedule.intervals if t_last is not None and a <= t_last]
-        plots.plot_run(
-            out,
-            self.scenario.name,
-            self.columns,
-            self.array,
-            self.spacecraft.orbital_period_s,
-            shown,
-        )
+        envelope = plots.Envelope.of_table(self.columns, self.array)
+        _plot(self, out, envelope)
         plot_wall = time.perf_counter() - w0
-        base = self.summary["compute_wall_s"] if compute_wall_s is None else compute_wall_s
-        walls = {
-            "csv_wall_s": csv_wall,
-            "plot_wall_s": plot_wall,
-            "total_wall_s": base + csv_wall + plot_wall,
-        }
-        self.summary.update(walls)
+        self.summary.update(
+            {
+                "csv_wall_s": csv_wall,
+                "plot_wall_s": plot_wall,
+                "output_wall_s": csv_wall + plot_wall,
+                "total_wall_s": self.summary["compute_wall_s"] + csv_wall + plot_wall,
+            }
+        )
         outputs.atomic_write_json(out / "summary.json", self.summary)
         return out
 
 
+def _plot(run: Run, out: Path, envelope) -> None:
+    t_last = float(run.summary["t_end_s"])
+    shown = [iv for iv in run.schedule.intervals_until(t_last) if iv[0] <= t_last]
+    plots.plot_envelope(out, run.scenario.name, envelope, run.spacecraft.orbital_period_s, shown)
+
+
 def _progress_bar(sc: Scenario, craft: Spacecraft, t_end: float):
-    """A tqdm bar in orbits on stderr (only on a terminal), and its update function."""
+    """A tqdm bar in orbits on stderr (only on a terminal), with orbits per second and the time
+    left, and its update function."""
     if not sys.stderr.isatty():
         return None, None
     from tqdm import tqdm
@@ -134,12 +211,11 @@ def _progress_bar(sc: Scenario, craft: Spacecraft, t_end: float):
         unit="orbit",
         file=sys.stderr,
         desc=sc.name,
-        bar_format="{l_bar}{bar}| {n:.2f}/{total} orbits",
+        bar_format="{l_bar}{bar}| {n:.2f}/{total} orbits [{elapsed}<{remaining}, {rate_fmt}]",
     )
 
     def update(t):
-        bar.n = round(t / craft.orbital_period_s, 2)
-        bar.refresh()
+        bar.update(round(t / craft.orbital_period_s, 2) - bar.n)
 
     return bar, update
 
@@ -151,12 +227,17 @@ def simulate(
     progress: bool = False,
     integrator: Integrator | None = None,
     quiet: bool = True,
+    keep: bool | None = None,
 ) -> Run:
-    """Integrate a scenario in memory and return the :class:`Run`.
+    """Integrate a scenario and return the :class:`Run`.
 
     scenario: from :func:`lzeebe.load_scenario`.
-    out: if given, a folder to write the run into (as :meth:`Run.save`); it is checked before
-        the integration starts, and an OutputError names it if it cannot be written.
+    out: a folder to write the run into as it is computed: trajectory.csv grows about one orbit
+        at a time, params.json is there from the start, summary.json and the plots come at the
+        end. It is checked before anything runs (OutputError names it if it cannot be written).
+        Without ``out`` nothing is written (:meth:`Run.save` writes it later).
+    keep: hold the whole table in memory (the default without ``out``); with ``out`` the
+        default is False, so that a run of any length takes bounded memory.
     progress: show a progress bar in orbits on stderr (on a terminal).
     integrator: an :class:`lzeebe.Cvodes` or :class:`lzeebe.RK4Gill` to use instead of the one
         the scenario's [run] section names.
@@ -172,8 +253,8 @@ def simulate(
     0.087
     """
     t_start = time.perf_counter()
-    if out is not None:
-        out = writable_folder(out)
+    out = writable_folder(out) if out is not None else None
+    keep = out is None if keep is None else bool(keep)
     craft = Spacecraft.from_scenario(scenario)
     n = scenario.n_booms
     model = load_model(n, scenario.run.attitude)
@@ -185,16 +266,38 @@ def simulate(
     params = {**scenario.to_dict(), "derived": craft.derived_json()}
     if out is not None:  # there from the start: a run killed mid-way still says what it was
         outputs.atomic_write_json(out / "params.json", params)
+    sink = _Outputs(craft, model, schedule, out, keep)
+    rows_per_orbit = math.ceil(craft.orbital_period_s / scenario.run.output_step_s)
     bar, update = _progress_bar(scenario, craft, schedule.t_end_s) if progress else (None, None)
     try:
-        result = integ.integrate(model, pvec, x0, schedule, update)
+        if out is None:  # in memory: the integration keeps every state, the table is made once
+            result = integ.integrate(model, pvec, x0, schedule, update)
+            w0 = time.perf_counter()
+            sink(result.t, result.x, result.nu)
+            result = dataclasses.replace(result, sink_wall_s=time.perf_counter() - w0)
+        else:
+            result = integ.integrate(model, pvec, x0, schedule, update, sink, rows_per_orbit)
     finally:
+        sink.close()
         if bar is not None:
             bar.close()
-    array = trajectory_table(craft, model, result)
-    summary = run_summary(craft, model, schedule, result, array, integ.name)
-    summary["compute_wall_s"] = summary["total_wall_s"] = time.perf_counter() - t_start
-    run = Run(scenario, craft, schedule, model, result, array, summary, params)
-    if out is not None:
-        run.save(out)
+    summary = sink.acc.summary(craft, schedule, result, integ.name)
+    summary["compute_wall_s"] = time.perf_counter() - t_start
+    run = Run(scenario, craft, schedule, model, result, summary, params, sink.array(), out)
+    if out is None:
+        summary["output_wall_s"] = result.sink_wall_s
+        summary["total_wall_s"] = summary["compute_wall_s"]
+        return run
+    w0 = time.perf_counter()
+    _plot(run, out, sink.envelope)
+    plot_wall = time.perf_counter() - w0
+    summary.update(
+        {
+            "csv_wall_s": sink.csv_wall_s,
+            "plot_wall_s": plot_wall,
+            "output_wall_s": result.sink_wall_s + plot_wall,
+            "total_wall_s": time.perf_counter() - t_start,
+        }
+    )
+    outputs.atomic_write_json(out / "summary.json", summary)
     return run

@@ -21,6 +21,7 @@ from .spacecraft import Spacecraft
 __all__ = ["CHUNK_ORBITS", "Segment", "SunlitSchedule", "output_times"]
 
 CHUNK_ORBITS = 1.0  # longest segment handed to an integrator in one call (Ctrl-C between calls)
+SEARCH_WINDOW_ORBITS = 100.0  # the shadow is searched this far ahead at a time
 _OUTPUT_ATOL_S = 1e-9  # a segment end this close to an output instant is that instant
 
 
@@ -45,21 +46,57 @@ class Segment:
     is_output: np.ndarray  # bool, same length as grid
 
 
+class _ShadowSearch:
+    """Shadow intervals found window by window as a run advances, not all before its first
+    step: the cost of finding them is per orbit, whatever the run's length. A run that fits in
+    one window (SEARCH_WINDOW_ORBITS) is searched in one go, exactly as [0, t_end + one orbit]."""
+
+    def __init__(self, geometry, t_end: float, period: float):
+        self.geometry, self.period = geometry, period
+        self.horizon = t_end + period  # past t_end: a run ending in shadow sees no clipped exit
+        self.window = SEARCH_WINDOW_ORBITS * period
+        self.found: list[tuple[float, float]] = []
+        self.until = 0.0  # searched over [0, until]
+
+    def extend_to(self, t: float) -> None:
+        """Search far enough that every interval starting before ``t`` is known and complete."""
+        while self.until < self.horizon and self.until <= t + self.period:
+            end = (
+                self.horizon
+                if self.horizon <= self.until + self.window
+                else self.until + self.window
+            )
+            new = ephemeris.shadow_intervals(self.geometry, self.until, end)
+            if new and self.found and self.found[-1][1] == new[0][0] == self.until:
+                self.found[-1] = (self.found[-1][0], new[0][1])  # one interval across the edge
+                new = new[1:]
+            self.found.extend(new)
+            self.until = end
+
+    def until_time(self, t: float) -> list[tuple[float, float]]:
+        """The intervals that start at or before ``t`` (complete)."""
+        self.extend_to(t)
+        return [iv for iv in self.found if iv[0] <= t]
+
+
 @dataclass(frozen=True, eq=False)
 class SunlitSchedule:
     """The shadow intervals (not clipped at t_end), ν(t), output instants and segment ends.
 
+    The shadow intervals are found as :meth:`segments` advances (window by window), or all at
+    once when :attr:`intervals`, :attr:`switches` or :attr:`bounds` is asked for.
+
     >>> craft = lzeebe.Spacecraft.from_scenario(lzeebe.load_scenario("case1"))
     >>> sched = lzeebe.SunlitSchedule.for_spacecraft(craft)
     >>> sched.nu(0.0), len(sched.intervals), bool(sched.t_out[-1] == sched.t_end_s)
-    (0.0, 22, True)
+    (0.0, 21, True)
     """
 
     t_end_s: float
     t_out: np.ndarray  # output instants, 0 … t_end
-    intervals: tuple[tuple[float, float], ...]  # (t_enter, t_exit), sorted, disjoint
     radiation: bool  # False: ν = 0 throughout
-    bounds: tuple[float, ...]  # segment ends: 0, the switches, every CHUNK_ORBITS, t_end
+    chunk_s: float  # longest segment
+    _search: _ShadowSearch | None  # None: no shadow model
 
     @classmethod
     def for_spacecraft(
@@ -70,36 +107,55 @@ class SunlitSchedule:
         sc = craft.scenario
         t_end = sc.duration_s if t_end_s is None else float(t_end_s)
         step = sc.run.output_step_s if output_step_s is None else float(output_step_s)
+        search = None
         if sc.environment.shadow == "cylindrical":
-            # Found past t_end, so that a run ending in shadow does not see a clipped "exit".
-            horizon = t_end + craft.orbital_period_s
-            intervals = ephemeris.shadow_intervals(craft.geometry, 0.0, horizon)
-        else:
-            intervals = []
-        switches = [t for iv in intervals for t in iv if 0.0 < t < t_end]
-        chunk = CHUNK_ORBITS * craft.orbital_period_s
-        bounds = sorted({0.0, t_end, *switches, *np.arange(chunk, t_end, chunk)})
+            search = _ShadowSearch(craft.geometry, t_end, craft.orbital_period_s)
         return cls(
             t_end,
             output_times(t_end, step),
-            tuple(intervals),
             bool(sc.environment.radiation),
-            tuple(float(b) for b in bounds),
+            CHUNK_ORBITS * craft.orbital_period_s,
+            search,
         )
+
+    def intervals_until(self, t: float) -> list[tuple[float, float]]:
+        """The shadow intervals that start at or before ``t``, sorted and disjoint."""
+        return [] if self._search is None else self._search.until_time(t)
+
+    @property
+    def intervals(self) -> tuple[tuple[float, float], ...]:
+        """Every shadow interval that starts before t_end (the last may end after it)."""
+        return tuple(iv for iv in self.intervals_until(self.t_end_s) if iv[0] < self.t_end_s)
 
     @property
     def switches(self) -> list[float]:
         """Shadow entries and exits strictly inside (0, t_end)."""
         return [t for iv in self.intervals for t in iv if 0.0 < t < self.t_end_s]
 
+    @property
+    def bounds(self) -> tuple[float, ...]:
+        """Segment ends: 0, the switches, every ``chunk_s``, t_end."""
+        return tuple(self._bounds(0.0, self.t_end_s))
+
+    def _bounds(self, t0: float, t1: float) -> list[float]:
+        """The segment ends in [t0, t1] (t0 and t1 included)."""
+        ivs = self.intervals_until(t1)
+        switches = [t for iv in ivs for t in iv if t0 < t < t1 and 0.0 < t < self.t_end_s]
+        # c + i·c, the values np.arange(c, t_end, c) takes (bit for bit), for the i in [t0, t1]
+        c = self.chunk_s
+        i0 = max(0, math.floor(t0 / c) - 1)
+        chunks = [c + i * c for i in range(i0, math.ceil(t1 / c) + 1)]
+        return sorted({t0, t1, *switches, *(c for c in chunks if t0 < c < t1)})
+
     def in_shadow(self, t) -> np.ndarray | bool:
         """True inside a shadow interval [enter, exit); bool or bool array."""
         t = np.asarray(t, dtype=float)
-        if not self.intervals:
+        ivs = self.intervals_until(float(np.max(t))) if t.size else []
+        if not ivs:
             out = np.zeros(t.shape, dtype=bool)
         else:
-            enter = np.array([a for a, _ in self.intervals])
-            leave = np.array([b for _, b in self.intervals])
+            enter = np.array([a for a, _ in ivs])
+            leave = np.array([b for _, b in ivs])
             k = np.searchsorted(enter, t, side="right") - 1
             out = (k >= 0) & (t < leave[np.maximum(k, 0)])
         return bool(out) if out.ndim == 0 else out
@@ -113,30 +169,31 @@ class SunlitSchedule:
         return float(lit) if lit.ndim == 0 else lit
 
     def segments(self) -> Iterator[Segment]:
-        """The segments in order, each with its output instants (found by bisection, so the work
-        per segment does not grow with the run's length)."""
+        """The segments in order, each with its output instants (found by bisection), the shadow
+        searched window by window ahead of them: the work per segment does not grow with the
+        run's length."""
         t_out = self.t_out
-        claimed = 0  # the last output instant reported (t_out[0] = 0 is the initial state)
-        for ta, tb in zip(self.bounds[:-1], self.bounds[1:], strict=True):
-            # not ``claimed`` again: an end just before an output instant stood for it
-            lo = max(int(np.searchsorted(t_out, ta, side="right")), claimed + 1)
-            hi = int(np.searchsorted(t_out, tb, side="left"))
-            inner = t_out[lo:hi]
-            near = [
-                j
-                for j in (hi - 1, hi)
-                if lo <= j < len(t_out) and abs(t_out[j] - tb) <= _OUTPUT_ATOL_S
-            ]
-            end_is_output = bool(near)
-            if near:
-                claimed = near[-1]
-            if hi > lo and abs(inner[-1] - tb) <= _OUTPUT_ATOL_S:
-                inner = inner[:-1]  # tb itself stands for that instant
-            grid = np.append(inner, tb)
-            is_output = np.ones(grid.size, dtype=bool)
-            is_output[-1] = end_is_output
-            yield Segment(ta, tb, self.nu(0.5 * (ta + tb)), grid, is_output)
+        window = SEARCH_WINDOW_ORBITS * self.chunk_s / CHUNK_ORBITS
+        t0 = 0.0
+        while t0 < self.t_end_s:
+            t1 = min(self.t_end_s, t0 + window)
+            if self.t_end_s - t1 < 0.5 * self.chunk_s:  # no sliver of a window at the end
+                t1 = self.t_end_s
+            ends = self._bounds(t0, t1)
+            for ta, tb in zip(ends[:-1], ends[1:], strict=True):
+                lo = int(np.searchsorted(t_out, ta, side="right"))
+                hi = int(np.searchsorted(t_out, tb, side="left"))
+                inner = t_out[lo:hi]
+                near = [j for j in (hi - 1, hi) if lo <= j < len(t_out)]
+                end_is_output = any(abs(t_out[j] - tb) <= _OUTPUT_ATOL_S for j in near)
+                if hi > lo and abs(inner[-1] - tb) <= _OUTPUT_ATOL_S:
+                    inner = inner[:-1]  # tb itself stands for that instant
+                grid = np.append(inner, tb)
+                is_output = np.ones(grid.size, dtype=bool)
+                is_output[-1] = end_is_output
+                yield Segment(ta, tb, self.nu(0.5 * (ta + tb)), grid, is_output)
+            t0 = t1
 
     def shadow_entries(self, t_last: float) -> int:
         """Shadow entries in (0, t_last]."""
-        return sum(1 for a, _ in self.intervals if 0.0 < a <= t_last)
+        return sum(1 for a, _ in self.intervals_until(t_last) if 0.0 < a <= t_last)

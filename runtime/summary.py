@@ -1,4 +1,5 @@
-"""summary.json: how a run ended and what it cost, from the trajectory table (interface.md)."""
+"""summary.json: how a run ended and what it cost (interface.md), gathered block by block as the
+trajectory is made, so that a long run never needs its whole table to summarize it."""
 
 from __future__ import annotations
 
@@ -10,48 +11,77 @@ from .schedule import SunlitSchedule
 from .spacecraft import Spacecraft
 from .trajectory import trajectory_columns
 
-__all__ = ["run_summary"]
+__all__ = ["SummaryAccumulator"]
 
 
-def _relative_drift(h: np.ndarray) -> float:
-    """max |h − h0| / |h0| of the Jacobi integral (0 for an empty run)."""
-    if not len(h):
-        return 0.0
-    return float(np.max(np.abs(h - h[0])) / max(abs(h[0]), np.finfo(float).tiny))
+class SummaryAccumulator:
+    """The running figures of a trajectory: maximum tip deflection, the Jacobi integral's drift,
+    the quaternion's norm drift, the last instant and angles."""
 
+    def __init__(self, model: Model):
+        self.model = model
+        cols = trajectory_columns(model.n_booms)
+        n = 2 * model.n_booms
+        first = cols.index("tip_v1_m") if n else 0
+        self._tips = slice(first, first + n)
+        self._h = cols.index("jacobi_J")
+        self._theta = slice(cols.index("theta1_rad"), cols.index("theta1_rad") + 3)
+        self.rows = 0
+        self.max_tip = 0.0
+        self.h0: float | None = None
+        self.max_dh = 0.0
+        self.max_norm_drift: float | None = None
+        self.last_row: np.ndarray | None = None
 
-def run_summary(
-    craft: Spacecraft,
-    model: Model,
-    schedule: SunlitSchedule,
-    run: Integration,
-    table: np.ndarray,
-    integrator_name: str,
-) -> dict:
-    """The summary of a run, without the wall times of writing it (added by Run.save)."""
-    cols = trajectory_columns(model.n_booms)
-    n = model.n_booms
-    first_tip = cols.index("tip_v1_m") if n else 0
-    tips = table[:, first_tip : first_tip + 2 * n]
-    t_last = float(run.t[-1]) if len(run.t) else 0.0
-    summary = {
-        "finished": run.finished,
-        "stopped_reason": run.stopped_reason,
-        "t_end_s": t_last,
-        "t_requested_s": schedule.t_end_s,
-        "orbits_completed": t_last / craft.orbital_period_s,
-        "integration_wall_s": run.wall_s,
-        "steps": run.steps,
-        "rhs_evaluations": run.rhs_evaluations,
-        "max_tip_deflection_m": float(np.max(np.abs(tips))) if tips.size else 0.0,
-        "shadow_entries": schedule.shadow_entries(t_last),
-        "final_theta_rad": table[-1, 1:4].tolist() if len(table) else [],
-        "integrator": integrator_name,
-        "attitude": model.form,
-        "backend": model.backend,
-        "jacobi_relative_drift": _relative_drift(table[:, cols.index("jacobi_J")]),
-    }
-    if model.form == "quaternion" and len(run.x):
-        norms = np.linalg.norm(run.x[:, model.layout.attitude], axis=1)
-        summary["quaternion_norm_drift"] = float(np.max(np.abs(norms - 1.0)))
-    return summary
+    def add(self, block: np.ndarray, x: np.ndarray) -> None:
+        """Take the table rows ``block`` and their states ``x``."""
+        if not len(block):
+            return
+        tips = block[:, self._tips]
+        if tips.size:
+            self.max_tip = max(self.max_tip, float(np.max(np.abs(tips))))
+        h = block[:, self._h]
+        if self.h0 is None:
+            self.h0 = float(h[0])
+        self.max_dh = max(self.max_dh, float(np.max(np.abs(h - self.h0))))
+        if self.model.form == "quaternion":
+            norms = np.linalg.norm(x[:, self.model.layout.attitude], axis=1)
+            drift = float(np.max(np.abs(norms - 1.0)))
+            self.max_norm_drift = max(drift, self.max_norm_drift or 0.0)
+        self.rows += len(block)
+        self.last_row = block[-1].copy()
+
+    def summary(
+        self,
+        craft: Spacecraft,
+        schedule: SunlitSchedule,
+        run: Integration,
+        integrator_name: str,
+    ) -> dict:
+        """summary.json without the wall times of the outputs (added by the caller)."""
+        t_last = float(self.last_row[0]) if self.last_row is not None else 0.0
+        drift = 0.0
+        if self.h0 is not None:
+            drift = float(self.max_dh / max(abs(self.h0), np.finfo(float).tiny))
+        summary = {
+            "finished": run.finished,
+            "stopped_reason": run.stopped_reason,
+            "t_end_s": t_last,
+            "t_requested_s": schedule.t_end_s,
+            "orbits_completed": t_last / craft.orbital_period_s,
+            "integration_wall_s": run.wall_s,
+            "steps": run.steps,
+            "rhs_evaluations": run.rhs_evaluations,
+            "max_tip_deflection_m": self.max_tip,
+            "shadow_entries": schedule.shadow_entries(t_last),
+            "final_theta_rad": (
+                self.last_row[self._theta].tolist() if self.last_row is not None else []
+            ),
+            "integrator": integrator_name,
+            "attitude": self.model.form,
+            "backend": self.model.backend,
+            "jacobi_relative_drift": drift,
+        }
+        if self.max_norm_drift is not None:
+            summary["quaternion_norm_drift"] = self.max_norm_drift
+        return summary

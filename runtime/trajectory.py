@@ -30,15 +30,41 @@ def trajectory_columns(n_booms: int) -> list[str]:
     return cols
 
 
+class Unwrap:
+    """np.unwrap over a sequence of blocks, carried from one block to the next: the blocks
+    together give bit for bit what np.unwrap of the whole gives (same corrections, summed in the
+    same order)."""
+
+    def __init__(self):
+        self.last_raw: np.ndarray | None = None
+        self.offset: np.ndarray | None = None  # the correction added to the last raw row
+
+    def __call__(self, raw: np.ndarray) -> np.ndarray:
+        if not len(raw):
+            return raw.copy()
+        if self.last_raw is None:
+            p, head = raw, np.zeros((1, raw.shape[1]))
+        else:
+            p, head = np.vstack([self.last_raw, raw]), self.offset[None, :]
+        dd = np.diff(p, axis=0)
+        ddmod = np.mod(dd + np.pi, 2 * np.pi) - np.pi
+        np.copyto(ddmod, np.pi, where=(ddmod == -np.pi) & (dd > 0))
+        correction = ddmod - dd
+        np.copyto(correction, 0, where=np.abs(dd) < np.pi)
+        offsets = np.vstack([head, correction]).cumsum(axis=0)
+        if self.last_raw is not None:
+            offsets = offsets[1:]
+        self.last_raw, self.offset = raw[-1].copy(), offsets[-1].copy()
+        return raw + offsets
+
+
 def _euler_angles(model: Model, x: np.ndarray) -> np.ndarray:
-    """θ1..θ3 at each row of x, unwrapped in time (from [ℓ] in the quaternion form)."""
+    """θ1..θ3 at each row of x (from [ℓ] in the quaternion form), not yet unwrapped."""
     rows = len(x)
     if model.form == "euler":
-        theta = x[:, model.layout.attitude]
-    else:
-        ell = np.array(model["dcm"].map(rows)(x.T)).T.reshape(rows, 3, 3).transpose(0, 2, 1)
-        theta = euler_from_dcm(ell)
-    return np.unwrap(theta, axis=0)
+        return x[:, model.layout.attitude]
+    ell = np.array(model["dcm"].map(rows)(x.T)).T.reshape(rows, 3, 3).transpose(0, 2, 1)
+    return euler_from_dcm(ell)
 
 
 def _tip_deflections(model: Model, x: np.ndarray, pvec: np.ndarray) -> np.ndarray:
@@ -49,33 +75,57 @@ def _tip_deflections(model: Model, x: np.ndarray, pvec: np.ndarray) -> np.ndarra
     return np.array(defl).reshape(2, rows, n).transpose(1, 2, 0).reshape(rows, 2 * n)
 
 
-def trajectory_table(craft: Spacecraft, model: Model, run: Integration) -> np.ndarray:
-    """One row per output instant, in the columns of :func:`trajectory_columns`."""
-    lay = model.layout
-    cols = trajectory_columns(lay.n_booms)
-    rows = len(run.t)
-    table = np.zeros((rows, len(cols)))
-    if rows == 0:
+class TrajectoryBlocks:
+    """States → rows of the trajectory table, one block at a time (θ unwrapped across blocks).
+
+    >>> blocks = TrajectoryBlocks(craft, model)
+    >>> table = np.vstack([blocks(t, x) for t, x in chunks])   # = trajectory_table of the whole
+    """
+
+    def __init__(self, craft: Spacecraft, model: Model):
+        self.craft, self.model = craft, model
+        self.columns = trajectory_columns(model.n_booms)
+        self.pvec = craft.parameter_vector(model.parameters)
+        self.unwrap = Unwrap()
+        cols, nq = self.columns, model.layout.n_q
+
+        def span(first: str, width: int) -> slice:
+            i = cols.index(first)
+            return slice(i, i + width)
+
+        self._slices = {
+            "t": span("t_s", 1),
+            "theta": span("theta1_rad", 3),
+            "omega": span("omega_x_rad_s", 3),
+            "q": span("q1", nq) if nq else None,
+            "p": span("q1_rate", nq) if nq else None,
+            "tips": span("tip_v1_m", nq) if nq else None,
+            "shadow": cols.index("in_shadow"),
+            "jacobi": cols.index("jacobi_J"),
+        }
+
+    def __call__(self, t: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """The rows of the output instants ``t`` (n,) with states ``x`` (n, nx)."""
+        model, craft, lay, sl = self.model, self.craft, self.model.layout, self._slices
+        rows = len(t)
+        table = np.zeros((rows, len(self.columns)))
+        if rows == 0:
+            return table
+        table[:, sl["t"]] = np.asarray(t)[:, None]
+        table[:, sl["theta"]] = self.unwrap(_euler_angles(model, x))
+        table[:, sl["omega"]] = x[:, lay.omega]
+        if sl["q"] is not None:
+            table[:, sl["q"]] = x[:, lay.q]
+            table[:, sl["p"]] = x[:, lay.p]
+            table[:, sl["tips"]] = _tip_deflections(model, x, self.pvec)
+        if craft.scenario.environment.shadow == "cylindrical":
+            dark = np.asarray(ephemeris.in_shadow(craft.geometry, t), dtype=float)
+            table[:, sl["shadow"]] = dark
+        jac = model["jacobi"].map(rows)(x.T, np.asarray(t, dtype=float), self.pvec)
+        table[:, sl["jacobi"]] = np.array(jac).ravel()
         return table
-    pvec = craft.parameter_vector(model.parameters)
-    jac = np.array(model["jacobi"].map(rows)(run.x.T, run.t, pvec)).ravel()
-    if craft.scenario.environment.shadow == "cylindrical":
-        dark = np.asarray(ephemeris.in_shadow(craft.geometry, run.t), dtype=float)
-    else:
-        dark = np.zeros(rows)
-    nq = lay.n_q
 
-    def span(first: str, width: int) -> slice:
-        i = cols.index(first)
-        return slice(i, i + width)
 
-    table[:, span("t_s", 1)] = run.t[:, None]
-    table[:, span("theta1_rad", 3)] = _euler_angles(model, run.x)
-    table[:, span("omega_x_rad_s", 3)] = run.x[:, lay.omega]
-    if nq:
-        table[:, span("q1", nq)] = run.x[:, lay.q]
-        table[:, span("q1_rate", nq)] = run.x[:, lay.p]
-        table[:, span("tip_v1_m", nq)] = _tip_deflections(model, run.x, pvec)
-    table[:, cols.index("in_shadow")] = dark
-    table[:, cols.index("jacobi_J")] = jac
-    return table
+def trajectory_table(craft: Spacecraft, model: Model, run: Integration) -> np.ndarray:
+    """One row per output instant of a whole run, in the columns of :func:`trajectory_columns`."""
+    return TrajectoryBlocks(craft, model)(run.t, run.x)
