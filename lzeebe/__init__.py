@@ -34,7 +34,7 @@ from lzeebe.runtime.linearize import Linearization, Mode, linearize
 from lzeebe.runtime.loader import Model, ModelError, load_model
 from lzeebe.runtime.modes import BoomMode, boom_mode
 from lzeebe.runtime.outputs import read_trajectory_csv
-from lzeebe.runtime.run import OutputError, Run, simulate
+from lzeebe.runtime.run import IncompleteRunError, OutputError, Run, read_run, simulate
 from lzeebe.runtime.scenario import (
     ScenarioError,
     load_scenario,
@@ -52,6 +52,7 @@ __version__ = "0.1.0"
 __all__ = [
     "BoomMode",
     "Cvodes",
+    "IncompleteRunError",
     "Integration",
     "Integrator",
     "Linearization",
@@ -76,6 +77,7 @@ __all__ = [
     "load_model",
     "load_scenario",
     "quaternion_from_dcm",
+    "read_run",
     "read_trajectory_csv",
     "scenario_path",
     "schema_markdown",

@@ -74,16 +74,33 @@ def _simulate(args) -> int:
     except _user_errors() as exc:
         print(f"lzeebe simulate: {exc}", file=sys.stderr)
         return 2
-    s = run.summary
     if not args.quiet:
-        state = "finished" if s["finished"] else f"stopped: {s['stopped_reason']}"
-        print(
-            f"{sc.name}: {state}; t = {s['t_end_s']:.1f} s "
-            f"({s['orbits_completed']:.2f} orbits), integration "
-            f"{s['integration_wall_s']:.2f} s, {s['steps']} steps; "
-            f"max tip deflection {s['max_tip_deflection_m']:.3g} m; wrote {out}/"
-        )
-    return 0 if s["finished"] else 1
+        print(_summary_line(sc.name, run.summary, out))
+    return 0 if run.finished else 1
+
+
+def _summary_line(name: str, s: dict, folder) -> str:
+    state = "finished" if s["finished"] else f"stopped: {s['stopped_reason']}"
+    return (
+        f"{name}: {state}; t = {s['t_end_s']:.1f} s ({s['orbits_completed']:.2f} orbits), "
+        f"integration {s['integration_wall_s']:.2f} s, {s['steps']} steps; "
+        f"max tip deflection {s['max_tip_deflection_m']:.3g} m; wrote {folder}/"
+    )
+
+
+def _show(args) -> int:
+    import lzeebe
+
+    try:
+        run = lzeebe.read_run(args.folder)
+    except lzeebe.IncompleteRunError as exc:
+        print(f"lzeebe show: {exc}", file=sys.stderr)
+        return 1
+    except (*_user_errors(), OSError, ValueError) as exc:
+        print(f"lzeebe show: {exc}", file=sys.stderr)
+        return 2
+    print(_summary_line(run.scenario.name, run.summary, args.folder))
+    return 0 if run.finished else 1
 
 
 def _linearize(args) -> int:
@@ -141,6 +158,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.add_argument("--quiet", action="store_true", help="no progress bar, no chatter")
     s.set_defaults(func=_simulate)
+    show = sub.add_parser("show", help="the summary of a run folder (says so if the run died)")
+    show.add_argument("folder", help="a folder written by lzeebe simulate")
+    show.set_defaults(func=_show)
     lin = sub.add_parser("linearize", help="frequencies about the gravity-gradient equilibrium")
     lin.add_argument("scenario", help=scenario_help)
     lin.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE")

@@ -122,7 +122,10 @@ class _Plotter:
     def figure(self, nrows: int, title: str, tall: bool = False):
         from matplotlib.figure import Figure
 
-        fig = Figure(figsize=_FIGSIZE_TALL if tall else _FIGSIZE, dpi=_DPI, layout="constrained")
+        # Fixed margins (room on the right for the legend): a layout engine would cost more than
+        # drawing the figure.
+        fig = Figure(figsize=_FIGSIZE_TALL if tall else _FIGSIZE, dpi=_DPI)
+        fig.subplots_adjust(left=0.1, right=0.85, bottom=0.09, top=0.92, hspace=0.12)
         axes = fig.subplots(nrows, 1, sharex=True, squeeze=False)[:, 0]
         fig.suptitle(f"{self.name}: {title}")
         for k, ax in enumerate(axes):
@@ -167,7 +170,10 @@ class _Plotter:
 
     @staticmethod
     def save(fig, path: Path) -> Path:
-        _atomic_write(path, lambda fh: fig.savefig(fh, format="png", dpi=_DPI))
+        _atomic_write(
+            path,
+            lambda fh: fig.savefig(fh, format="png", dpi=_DPI, pil_kwargs={"compress_level": 3}),
+        )
         return path
 
 

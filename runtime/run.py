@@ -4,6 +4,7 @@ summary; and :meth:`Run.save`, which writes what a run leaves behind (interface.
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 import os
 import shutil
@@ -22,13 +23,14 @@ from .cvodes import Cvodes
 from .initial import initial_state
 from .integrators import Integration, Integrator, RK4Gill
 from .loader import Model, load_model
+from .scenario import load_scenario
 from .schedule import SunlitSchedule
 from .sections import RunSection, Scenario
 from .spacecraft import Spacecraft
 from .summary import SummaryAccumulator
 from .trajectory import TrajectoryBlocks, trajectory_columns
 
-__all__ = ["OutputError", "Run", "integrator_for", "simulate"]
+__all__ = ["IncompleteRunError", "OutputError", "Run", "integrator_for", "read_run", "simulate"]
 
 
 class OutputError(Exception):
@@ -301,3 +303,56 @@ def simulate(
     )
     outputs.atomic_write_json(out / "summary.json", summary)
     return run
+
+
+class IncompleteRunError(Exception):
+    """A run folder without summary.json: the run that wrote it died before it finished."""
+
+
+def read_run(folder) -> Run:
+    """The run written into ``folder`` by ``lzeebe simulate`` or ``simulate(out=...)``: its
+    scenario (from params.json, with the spacecraft and schedule made again), summary and table
+    (read from trajectory.csv when asked for).
+
+    A folder with trajectory.csv but no summary.json is a run that died (killed, out of memory,
+    a power cut): IncompleteRunError says so, with how far its rows go; OutputError when the
+    folder holds no run at all.
+
+    >>> run = lzeebe.simulate(lzeebe.load_scenario("case2b", ["run.orbits=0.1"]), out="r")
+    >>> lzeebe.read_run("r").summary["finished"]
+    True
+    """
+    folder = Path(folder)
+    params_path, csv_path = folder / "params.json", folder / "trajectory.csv"
+    if not params_path.is_file():
+        raise OutputError(f"{folder}: no params.json: not a folder written by lzeebe simulate")
+    params = json.loads(params_path.read_text(encoding="utf-8"))
+    summary_path = folder / "summary.json"
+    if not summary_path.is_file():
+        reached = ""
+        if csv_path.is_file():
+            _, data = outputs.read_trajectory_csv(csv_path)
+            if len(data):
+                reached = (
+                    f"; trajectory.csv holds {len(data)} complete rows, to t = {data[-1, 0]:.6g} s"
+                )
+        raise IncompleteRunError(
+            f"{folder}: no summary.json: the run that wrote this folder stopped before it "
+            f"finished (killed, out of memory or a power cut){reached}. Run it again."
+        )
+    summary = json.loads(summary_path.read_text(encoding="utf-8"))
+    scenario = load_scenario({k: v for k, v in params.items() if k != "derived"})
+    craft = Spacecraft.from_scenario(scenario)
+    model = load_model(scenario.n_booms, scenario.run.attitude, keys=[])
+    schedule = SunlitSchedule.for_spacecraft(craft)
+    empty = Integration(
+        np.array([]),
+        np.zeros((0, model.nx)),
+        np.array([]),
+        bool(summary["finished"]),
+        summary.get("stopped_reason"),
+        int(summary.get("steps", 0)),
+        int(summary.get("rhs_evaluations", 0)),
+        float(summary.get("integration_wall_s", 0.0)),
+    )
+    return Run(scenario, craft, schedule, model, empty, summary, params, None, folder)

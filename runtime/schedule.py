@@ -173,19 +173,31 @@ class SunlitSchedule:
         searched window by window ahead of them: the work per segment does not grow with the
         run's length."""
         t_out = self.t_out
-        window = SEARCH_WINDOW_ORBITS * self.chunk_s / CHUNK_ORBITS
-        t0 = 0.0
+        c = self.chunk_s
+        per_window = round(SEARCH_WINDOW_ORBITS / CHUNK_ORBITS)  # chunks in a window
+        claimed = 0  # the last output instant reported (t_out[0] = 0 is the initial state)
+        t0, k = 0.0, 0
         while t0 < self.t_end_s:
-            t1 = min(self.t_end_s, t0 + window)
+            k += 1
+            # a window ends on a chunk end, bit for bit as _bounds makes them (t0 + window would
+            # drift from c + i·c by an ulp on long runs: a 1-ulp segment CVODES cannot take)
+            t1 = min(self.t_end_s, c + (k * per_window - 1) * c)
             if self.t_end_s - t1 < 0.5 * self.chunk_s:  # no sliver of a window at the end
                 t1 = self.t_end_s
             ends = self._bounds(t0, t1)
             for ta, tb in zip(ends[:-1], ends[1:], strict=True):
-                lo = int(np.searchsorted(t_out, ta, side="right"))
+                # not ``claimed`` again: an end just before an output instant stood for it
+                lo = max(int(np.searchsorted(t_out, ta, side="right")), claimed + 1)
                 hi = int(np.searchsorted(t_out, tb, side="left"))
                 inner = t_out[lo:hi]
-                near = [j for j in (hi - 1, hi) if lo <= j < len(t_out)]
-                end_is_output = any(abs(t_out[j] - tb) <= _OUTPUT_ATOL_S for j in near)
+                near = [
+                    j
+                    for j in (hi - 1, hi)
+                    if lo <= j < len(t_out) and abs(t_out[j] - tb) <= _OUTPUT_ATOL_S
+                ]
+                end_is_output = bool(near)
+                if near:
+                    claimed = near[-1]
                 if hi > lo and abs(inner[-1] - tb) <= _OUTPUT_ATOL_S:
                     inner = inner[:-1]  # tb itself stands for that instant
                 grid = np.append(inner, tb)
