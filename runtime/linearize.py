@@ -179,6 +179,12 @@ class Linearization:
     data: MappingProxyType  # everything, as the JSON of `lzeebe linearize --json`
 
     @property
+    def non_oscillatory(self) -> tuple[dict, ...]:
+        """The real or near-zero eigenvalues (neutral pitch, decaying modes), with their kind,
+        label, shares and shape."""
+        return tuple(copy.deepcopy(m) for m in self.data["non_oscillatory"])
+
+    @property
     def frequencies_rad_s(self) -> np.ndarray:
         return np.array([m.omega_rad_s for m in self.modes])
 

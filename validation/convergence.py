@@ -14,12 +14,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import NullFormatter
 
-from lzeebe.runtime import rk4gill, shadow
-from lzeebe.runtime import simulate as sim
-from lzeebe.runtime.linearize import linearize
-from lzeebe.runtime.model import load_model
-from lzeebe.runtime.params import resolve
-from lzeebe.runtime.scenario import load_scenario
+import lzeebe
 
 from .paths import SCENARIOS
 from .report import Context, Row, Section, fmt, image, save_figure, table, verdict
@@ -36,41 +31,43 @@ RTOLS = [1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11]
 # --------------------------------------------------------------------------------------------
 
 
-def convergence_setup(scenario_file: str, horizon_s: float, out_step_s: float):
-    """Model, parameters, x0, output grid, shadow switches and ν(t) of a shipped scenario."""
-    sc = load_scenario(SCENARIOS / scenario_file)
-    res = resolve(sc)
-    model = load_model(len(sc["booms"]), "quaternion")
-    euler = load_model(len(sc["booms"]), "euler", keys=["dcm", "jac_f_x"])
-    x0 = sim.initial_state(res, model, euler)
-    t_out = np.arange(0.0, horizon_s + 1e-9, out_step_s)
-    # one orbit beyond the horizon: shadow_intervals clips at the end of the span, and a clipped
-    # 'exit' at the horizon would wrongly light the last stage of the last step
-    intervals = shadow.shadow_intervals(res.geometry, 0.0, horizon_s + res.orbital_period_s)
-    switches = [t for a, b in intervals for t in (a, b) if 0.0 < t < horizon_s]
-    pvec = res.vector(model.parameters)
-    f = model["f"]
-    radiation = sc["environment"]["radiation"]
+@dataclass(frozen=True)
+class Problem:
+    """One shipped scenario over a short horizon, as the integrators take it."""
 
-    def nu(t: float) -> float:
-        """Sunlight factor: 0 in the shadow [enter, exit) (a step starting at a switch sees
-        the state after it), or with radiation off; 1 elsewhere."""
-        return 0.0 if (not radiation or any(a <= t < b for a, b in intervals)) else 1.0
+    scenario: lzeebe.Scenario
+    craft: lzeebe.Spacecraft
+    model: lzeebe.Model
+    p: np.ndarray  # the parameter vector in the model's order
+    x0: np.ndarray
+    schedule: lzeebe.SunlitSchedule  # outputs, shadow intervals, ν(t), breakpoints
 
-    def rhs(t, y):
-        """dx/dt of the generated model at (t, x) as a flat array."""
-        return np.array(f(y, t, pvec, nu(t))).ravel()
-
-    return sc, res, model, x0, t_out, switches, rhs
+    @property
+    def switches(self) -> list[float]:
+        """Shadow entries and exits inside the horizon (s)."""
+        return self.schedule.switches
 
 
-def cvodes_solution(sc, model, x0, t_out, rtol, atol):
-    """CVODES through the ``simulate`` path at (rtol, atol): states, steps, wall time."""
-    s2 = {**sc, "run": {**sc["run"], "rtol": rtol, "atol": atol}}
-    r2 = resolve(s2)
-    bounds, intervals = sim._segments(r2, float(t_out[-1]))
+def convergence_setup(scenario_file: str, horizon_s: float, out_step_s: float) -> Problem:
+    """Model, parameters, x0 and schedule (outputs, shadow intervals, ν(t)) of a shipped
+    scenario from t = 0 to horizon_s. The schedule finds the shadow intervals one orbit beyond
+    the horizon, so no clipped 'exit' at the horizon lights the last stage of the last step."""
+    sc = lzeebe.load_scenario(SCENARIOS / scenario_file)
+    craft = lzeebe.Spacecraft.from_scenario(sc)
+    model = lzeebe.load_model(sc.n_booms, "quaternion")
+    euler = lzeebe.load_model(sc.n_booms, "euler", keys=["dcm", "jac_f_x"])
+    x0 = lzeebe.initial_state(craft, model, euler)
+    schedule = lzeebe.SunlitSchedule.for_spacecraft(
+        craft, t_end_s=horizon_s, output_step_s=out_step_s
+    )
+    return Problem(sc, craft, model, craft.parameter_vector(model.parameters), x0, schedule)
+
+
+def cvodes_solution(pb: Problem, rtol: float, atol: float):
+    """CVODES as ``simulate`` runs it, at (rtol, atol): states, steps, wall time."""
+    cvodes = lzeebe.Cvodes(rtol=rtol, atol=atol, method=pb.scenario.run.cvodes_method)
     w0 = time.perf_counter()
-    out = sim.integrate_cvodes(r2, model, x0, t_out, bounds, intervals)
+    out = cvodes.integrate(pb.model, pb.p, pb.x0, pb.schedule)
     if not out.finished:
         raise RuntimeError(f"CVODES rtol {rtol}: {out.stopped_reason}")
     return out.x, out.steps, time.perf_counter() - w0
@@ -83,13 +80,13 @@ def scaled_error(y: np.ndarray, ref: np.ndarray) -> float:
     return float(np.max(np.abs(y - ref) / scale))
 
 
-def rk_point(rhs, t_out, x0, switches, ref, h: float) -> tuple[float, float, int, int, float]:
+def rk_point(pb: Problem, ref, h: float) -> tuple[float, float, int, int, float]:
     """One fixed-step RK4-Gill run: (h, error, steps, f evaluations, wall time)."""
     w0 = time.perf_counter()
-    out = rk4gill.integrate(rhs, t_out, x0, h0=h, adaptive=False, breakpoints=switches)
+    out = lzeebe.RK4Gill(step_s=h, adaptive=False).integrate(pb.model, pb.p, pb.x0, pb.schedule)
     if not out.finished:
-        raise RuntimeError(f"RK4-Gill h = {h}: {out.message}")
-    return (h, scaled_error(out.y, ref), out.steps, out.rhs_evaluations, time.perf_counter() - w0)
+        raise RuntimeError(f"RK4-Gill h = {h}: {out.stopped_reason}")
+    return (h, scaled_error(out.x, ref), out.steps, out.rhs_evaluations, time.perf_counter() - w0)
 
 
 # --------------------------------------------------------------------------------------------
@@ -136,22 +133,22 @@ class ConvergenceFigures:
         return hh, ee
 
 
-def rk_study(ctx: Context, rhs, t_out, x0, switches, ref) -> tuple[list, list[float], float, float]:
+def rk_study(ctx: Context, pb: Problem, ref) -> tuple[list, list[float], float, float]:
     """RK4-Gill over the steps h; the log-log fit over h ≤ 2 s: (rk, fit_h, slope, icpt)."""
     steps_h = [0.25, 0.5, 1.0, 2.0] if ctx.quick else [0.125, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0]
     fit_h = [h for h in steps_h if h <= 2.0]
-    rk = [rk_point(rhs, t_out, x0, switches, ref, h) for h in steps_h]
+    rk = [rk_point(pb, ref, h) for h in steps_h]
     hh = np.array([r[0] for r in rk if r[0] in fit_h])
     ee = np.array([r[1] for r in rk if r[0] in fit_h])
     slope, icpt = np.polyfit(np.log(hh), np.log(ee), 1)
     return rk, fit_h, slope, icpt
 
 
-def cvodes_study(sc, model, x0, t_out, ref) -> tuple[list, float]:
+def cvodes_study(pb: Problem, ref) -> tuple[list, float]:
     """CVODES over RTOLS (atol = 1e-3 rtol); the log-log slope of error against rtol."""
     cv = []
     for rt in RTOLS:
-        y, nst, wall = cvodes_solution(sc, model, x0, t_out, rt, rt * 1e-3)
+        y, nst, wall = cvodes_solution(pb, rt, rt * 1e-3)
         cv.append((rt, scaled_error(y, ref), nst, wall))
     errs = [c[1] for c in cv]
     return cv, np.polyfit(np.log(RTOLS), np.log(errs), 1)[0]
@@ -159,17 +156,15 @@ def cvodes_study(sc, model, x0, t_out, ref) -> tuple[list, float]:
 
 def compute(ctx: Context) -> ConvergenceFigures:
     """The reference, the RK4-Gill study and the CVODES study on case 2B."""
-    sc, res, model, x0, t_out, switches, rhs = convergence_setup(
-        "case2b.toml", HORIZON_S, OUT_STEP_S
-    )
-    lam_max = max(math.hypot(*z) for z in linearize(sc)["eigenvalues"])
-    ref, ref_steps, _ = cvodes_solution(sc, model, x0, t_out, 1e-13, 1e-16)
-    check, _, _ = cvodes_solution(sc, model, x0, t_out, 1e-14, 1e-17)
-    rk, fit_h, slope, icpt = rk_study(ctx, rhs, t_out, x0, switches, ref)
-    cv, cv_slope = cvodes_study(sc, model, x0, t_out, ref)
+    pb = convergence_setup("case2b.toml", HORIZON_S, OUT_STEP_S)
+    lam_max = max(math.hypot(z.real, z.imag) for z in lzeebe.linearize(pb.scenario).eigenvalues)
+    ref, ref_steps, _ = cvodes_solution(pb, 1e-13, 1e-16)
+    check, _, _ = cvodes_solution(pb, 1e-14, 1e-17)
+    rk, fit_h, slope, icpt = rk_study(ctx, pb, ref)
+    cv, cv_slope = cvodes_study(pb, ref)
     return ConvergenceFigures(
-        res.orbital_period_s,
-        switches,
+        pb.craft.orbital_period_s,
+        pb.switches,
         lam_max,
         ref_steps,
         scaled_error(check, ref),
@@ -256,11 +251,12 @@ def _setup(f: ConvergenceFigures) -> list[str]:
         f"Case 2B as shipped (radiation, shadow, damping, axial force on), from t = 0 to "
         f"{HORIZON_S:.0f} s ({HORIZON_S / f.period_s:.3f} orbit; {shadow_txt}), outputs",
         f"every {OUT_STEP_S:.0f} s. The right-hand side is the generated model's `f`",
-        '(`load_model(3, "quaternion")["f"]`) with the parameter vector of',
-        "`resolve(scenario)` and ν = 0 on the shadow intervals [enter, exit), 1 elsewhere.",
-        "RK4-Gill runs through `lzeebe.runtime.rk4gill.integrate(..., adaptive=False,",
-        "breakpoints=switches)`; CVODES through `simulate.integrate_cvodes` (the `simulate`",
-        "path, Adams). The error is max over the outputs and the 19 states of",
+        '(`lzeebe.load_model(3, "quaternion")`) with the parameter vector of',
+        "`lzeebe.Spacecraft.from_scenario(scenario)` and the ν(t) of `lzeebe.SunlitSchedule`",
+        "(0 on the shadow intervals [enter, exit), 1 elsewhere). RK4-Gill runs through",
+        "`lzeebe.RK4Gill(step_s=h, adaptive=False)` (the schedule's shadow switches are its",
+        "breakpoints); CVODES through `lzeebe.Cvodes` (the integrator of `lzeebe.simulate`,",
+        "Adams). The error is max over the outputs and the 19 states of",
         "|y − y_ref| / max_t |y_ref| (each state on its own scale). Reference: CVODES at",
         f"rtol 1e-13, atol 1e-16 ({f.ref_steps} steps); it differs from an rtol 1e-14 run by "
         f"{f.ref_err:.1e}.",

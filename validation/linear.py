@@ -10,9 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from lzeebe.runtime.linearize import linearize
-from lzeebe.runtime.params import resolve
-from lzeebe.runtime.scenario import load_scenario
+import lzeebe
 
 from .paths import SCENARIOS
 from .report import Context, Row, Section, table, verdict
@@ -28,15 +26,15 @@ STIFF = ["booms.EI_N_m2=5e6", "environment.damping=false"]
 # --------------------------------------------------------------------------------------------
 
 
-def inertia_from_scenario(s: dict) -> tuple[float, float, float]:
+def inertia_from_scenario(s: lzeebe.Scenario) -> tuple[float, float, float]:
     """Ix, Iy, Iz of the undeformed spacecraft, from the scenario's numbers alone (Eq. 36)."""
-    h = s["hub"]["inertia_kg_m2"]
-    ix, iy, iz = h["xx"], h["yy"], h["zz"]
-    for b in s["booms"]:
-        r0, ell = b["root_radius_m"], b["length_m"]
-        j = b["mass_per_length_kg_m"] * ((r0 + ell) ** 3 - r0**3) / 3
-        j += b["tip_mass_kg"] * (r0 + ell) ** 2
-        beta = math.radians(b["angle_deg"])
+    h = s.hub.inertia_kg_m2
+    ix, iy, iz = h.xx, h.yy, h.zz
+    for b in s.booms:
+        r0, ell = b.root_radius_m, b.length_m
+        j = b.mass_per_length_kg_m * ((r0 + ell) ** 3 - r0**3) / 3
+        j += b.tip_mass_kg * (r0 + ell) ** 2
+        beta = math.radians(b.angle_deg)
         ix += j * math.sin(beta) ** 2
         iy += j * math.cos(beta) ** 2
         iz += j
@@ -100,7 +98,7 @@ class Stiff:
 class Nominal:
     """The nominal spacecraft: its linearization and its boom modes against §7."""
 
-    lin: dict  # the output of linearize
+    lin: dict  # the output of linearize, as data (Linearization.to_dict())
     w_modal: list[float]  # modal ω_i of §7 (rad/s)
     oop: list[dict]  # the two yaw/roll modes
     pitch: dict
@@ -141,8 +139,8 @@ class LinearFigures:
 
 def stiff_figures() -> Stiff:
     """Linearize the stiffened case 2A and compute the rigid reference from its numbers."""
-    stiff_sc = load_scenario(SCENARIOS / SCENARIO, STIFF)
-    stiff = linearize(stiff_sc)
+    stiff_sc = lzeebe.load_scenario(SCENARIOS / SCENARIO, STIFF)
+    stiff = lzeebe.linearize(stiff_sc).to_dict()
     omega = stiff["orbital_rate_rad_s"]
     ix, iy, iz = inertia_from_scenario(stiff_sc)
     expected = rigid_out_of_plane(ix, iy, iz, omega)
@@ -154,17 +152,17 @@ def stiff_figures() -> Stiff:
 
 def nominal_figures() -> Nominal:
     """Linearize case 2A as shipped; pick its boom modes and the §7 figures for them."""
-    nom_sc = load_scenario(SCENARIOS / SCENARIO)
-    nom = linearize(nom_sc)
+    nom_sc = lzeebe.load_scenario(SCENARIOS / SCENARIO)
+    nom = lzeebe.linearize(nom_sc).to_dict()
     w_modal = nom["boom_modal_omega_rad_s"]
     boom_modes = sorted(
         [m for m in nom["modes"] if m["shares"]["boom_in"] + m["shares"]["boom_out"] > 0.5],
         key=lambda m: m["omega_rad_s"],
     )
     cantilever = [m for m in boom_modes if m["omega_rad_s"] < 3 * w_modal[0]]
+    craft = lzeebe.Spacecraft.from_scenario(nom_sc)
     zeta_expect = [
-        b["damping_ratio"] * m.tip_ratio
-        for b, m in zip(nom_sc["booms"], resolve(nom_sc).modes, strict=True)
+        b.damping_ratio * m.tip_ratio for b, m in zip(nom_sc.booms, craft.modes, strict=True)
     ]
     return Nominal(
         nom,

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 from matplotlib.figure import Figure
 
-from lzeebe.runtime.modes import boom_mode, first_root
+from lzeebe import boom_mode
 
 from .fem import fem_cantilever, inverse_error
 from .report import Context, Row, Section, fmt, image, save_figure, table
@@ -39,6 +39,12 @@ REFERENCE = {
 # --------------------------------------------------------------------------------------------
 # compute
 # --------------------------------------------------------------------------------------------
+
+
+def first_root(mu: float) -> float:
+    """βℓ of the frequency equation for the tip-mass ratio μ: that of a unit boom (ℓ = ρ = EI
+    = 1) with a tip mass μ, so μ = M/(ρℓ) exactly."""
+    return boom_mode(1.0, 1.0, 1.0, mu).beta_l
 
 
 def tip_residual(mu: float) -> float:

@@ -8,11 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lzeebe.runtime import shadow
-from lzeebe.runtime import simulate as sim
-from lzeebe.runtime.outputs import read_trajectory_csv
-from lzeebe.runtime.params import resolve
-from lzeebe.runtime.scenario import load_scenario
+import lzeebe
 
 from .paths import ROOT, SCENARIOS
 from .report import Context, log
@@ -23,12 +19,13 @@ class Run:
     """One finished simulation: its scenario, summary, trajectory columns and orbit figures."""
 
     name: str
-    scenario: dict
+    scenario: lzeebe.Scenario
+    craft: lzeebe.Spacecraft  # the resolved parameters and boom modes the run used
     summary: dict
     cols: dict  # column name → array
     period_s: float
     omega: float
-    intervals: list[tuple[float, float]]
+    intervals: list[tuple[float, float]]  # shadow intervals in [0, t_end], clipped at t_end
     command: str
 
     @property
@@ -57,38 +54,39 @@ def cli_simulate(path: Path, overrides: list[str]) -> str:
     return f"lzeebe simulate {path.relative_to(ROOT)} {sets}".strip()
 
 
-def _simulate(sc: dict, out_dir: Path, tag: str) -> dict:
-    """``simulate`` into out_dir, timed on the log; an early stop is an error."""
+def _simulate(sc: lzeebe.Scenario, out_dir: Path, tag: str) -> lzeebe.Run:
+    """``lzeebe.simulate`` into out_dir, timed on the log; an early stop is an error."""
     w0 = time.perf_counter()
-    summary = sim.simulate(sc, out_dir, quiet=True)
+    run = lzeebe.simulate(sc, out=out_dir)
+    summary = run.summary
     log(f"  {tag}: {summary['orbits_completed']:.2f} orbits in {time.perf_counter() - w0:.1f} s")
     if not summary["finished"]:
         raise RuntimeError(f"{tag}: the run stopped early: {summary['stopped_reason']}")
-    return summary
+    return run
+
+
+def clipped(intervals, t_end: float) -> list[tuple[float, float]]:
+    """The shadow intervals that start before t_end, their ends clipped at t_end."""
+    return [(a, min(b, t_end)) for a, b in intervals if a < t_end]
 
 
 def run_case(ctx: Context, scenario_file: str, overrides: list[str], tag: str) -> Run:
     """``lzeebe simulate`` through its Python entry point, then trajectory.csv read back."""
     path = SCENARIOS / scenario_file
-    sc = load_scenario(path, overrides)
+    sc = lzeebe.load_scenario(path, overrides)
     out_dir = ctx.runs / tag
-    summary = _simulate(sc, out_dir, tag)
-    names, data = read_trajectory_csv(out_dir / "trajectory.csv")
-    res = resolve(sc)
-    t_end = summary["t_end_s"]
-    intervals = (
-        shadow.shadow_intervals(res.geometry, 0.0, t_end)
-        if sc["environment"]["shadow"] == "cylindrical"
-        else []
-    )
+    run = _simulate(sc, out_dir, tag)
+    names, data = lzeebe.read_trajectory_csv(out_dir / "trajectory.csv")
+    craft = run.spacecraft
     return Run(
         tag,
         sc,
-        summary,
+        craft,
+        run.summary,
         {n: data[:, i] for i, n in enumerate(names)},
-        res.orbital_period_s,
-        res.orbital_rate_rad_s,
-        list(intervals),
+        craft.orbital_period_s,
+        craft.orbital_rate_rad_s,
+        clipped(run.schedule.intervals, run.summary["t_end_s"]),
         cli_simulate(path, overrides),
     )
 

@@ -41,7 +41,7 @@ def _intro(orbits: float) -> list[str]:
     return [
         f"The three shipped scenarios on the nominal spacecraft (parameters.md), {orbits:g}",
         "orbits each, as shipped (rtol 1e-9, atol 1e-12) and at rtol 1e-11, atol 1e-14, through",
-        "`lzeebe.runtime.simulate.simulate` (the same path as `lzeebe simulate`); the numbers",
+        "`lzeebe.simulate` (the same path as `lzeebe simulate`); the numbers",
         "are read back from trajectory.csv. θ1 is about the body x axis (the local vertical at",
         "the equilibrium), θ2 about y (the velocity), θ3 about z (the orbit normal).",
         "",

@@ -8,8 +8,6 @@ from dataclasses import dataclass
 import numpy as np
 from matplotlib.figure import Figure
 
-from lzeebe.runtime.params import resolve
-
 from ..pipeline import Run
 from ..report import Context, Row, Section, image, save_figure, table
 from .common import TILT_LIMIT_DEG, TOLS, amplitude, capture_stats, tolerance_runs
@@ -61,23 +59,20 @@ def tip_columns(r: Run) -> dict[str, np.ndarray]:
 
 def static_radiation(r: Run) -> list[float]:
     """φ(ℓ)² F_i / k_i per boom: the radiation deflection of a clamped cantilever (m)."""
-    env = r.scenario["environment"]
-    i_c = env["solar_flux_W_m2"] / env["speed_of_light_m_s"]
+    env = r.scenario.environment
+    i_c = env.solar_flux_W_m2 / env.speed_of_light_m_s
     w_static = []
-    for b, m in zip(r.scenario["booms"], resolve(r.scenario).modes, strict=True):
-        force = i_c * math.pi * b["balloon_radius_m"] ** 2 * (1 + 4 / 9 * b["diffuse_reflection"])
+    for b, m in zip(r.scenario.booms, r.craft.modes, strict=True):
+        force = i_c * math.pi * b.balloon_radius_m**2 * (1 + 4 / 9 * b.diffuse_reflection)
         w_static.append(m.phi_tip**2 * force / m.k)
     return w_static
 
 
 def modal_damping(r: Run) -> tuple[list[float], float]:
     """ζ(1 − Mφ²) per boom and the e-folding time of boom 1 (orbits)."""
-    res = resolve(r.scenario)
-    zeta_eff = [
-        b["damping_ratio"] * m.tip_ratio
-        for b, m in zip(r.scenario["booms"], res.modes, strict=True)
-    ]
-    return zeta_eff, 1.0 / (zeta_eff[0] * res.modes[0].omega_rad_s) / r.period_s
+    modes = r.craft.modes
+    zeta_eff = [b.damping_ratio * m.tip_ratio for b, m in zip(r.scenario.booms, modes, strict=True)]
+    return zeta_eff, 1.0 / (zeta_eff[0] * modes[0].omega_rad_s) / r.period_s
 
 
 def compute(ctx: Context, orbits: float, nominal_lin: dict) -> Case2AFigures:
