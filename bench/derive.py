@@ -14,17 +14,15 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import statistics
 import subprocess
 import sys
 import tempfile
 import time
 
-import casadi as ca
-import sympy as sp
+from _common import machine_line
 
+# The only use of lzeebe here: the child process below imports the derivation (public names).
 CHILD = r"""
 import json, sys, time
 from pathlib import Path
@@ -69,11 +67,7 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--items", nargs="+", choices=list(ITEMS), default=list(ITEMS))
     args = ap.parse_args(argv)
-    print(
-        f"machine: {platform.machine()}, nproc {os.cpu_count()}, "
-        f"python {platform.python_version()}, sympy {sp.__version__}, casadi {ca.__version__}; "
-        f"{args.repeat} repeats, each in a fresh process"
-    )
+    print(machine_line(f"{args.repeat} repeats, each in a fresh process"))
     calls = {k: [] for k in args.items}
     walls = {k: [] for k in args.items}
     for r in range(args.repeat):

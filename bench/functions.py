@@ -16,11 +16,8 @@ from __future__ import annotations
 
 import argparse
 import ctypes
-import os
-import platform
 import shutil
 import signal
-import statistics
 import subprocess
 import tempfile
 import time
@@ -29,7 +26,13 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 import sympy as sp
+from _common import machine_line, median_time, timed
 
+# Every use of lzeebe in this benchmark (all public names): the generated/ folder and its
+# manifest, load_model, and the derivation (derive, frames) for the SymPy lambdify route.
+from lzeebe.derivation import frames
+from lzeebe.derivation.derive import derive
+from lzeebe.derivation.model import ModelDescription
 from lzeebe.manifest import GENERATED_DIR
 from lzeebe.runtime.model import ModelError, load_model, read_manifest
 
@@ -100,29 +103,6 @@ def bench_state(form: str) -> np.ndarray:
     return np.concatenate([p, w, q, att])
 
 
-def median_time(run, repeat: int, budget: float = 0.2) -> np.ndarray:
-    """(median, min) seconds per evaluation over repeats; run(n) does n evaluations, → seconds."""
-    n = 1
-    while True:
-        dt = run(n)
-        if dt >= budget / 4 or n >= 1 << 24:
-            break
-        n *= 4 if dt < budget / 40 else 2
-    n = max(1, int(n * budget / max(dt, 1e-9)))
-    per = [run(n) / n for _ in range(repeat)]
-    return np.array([statistics.median(per), min(per)])
-
-
-def timed(fn):
-    def run(n):
-        t0 = time.perf_counter()
-        for _ in range(n):
-            fn()
-        return time.perf_counter() - t0
-
-    return run
-
-
 # (a) compiled C ---------------------------------------------------------------------------------
 
 
@@ -179,8 +159,6 @@ def _alarm(signum, frame):
 
 def sympy_functions(d, form: str):
     """(f, ∂f/∂x or a reason it was skipped, op counts) from lambdify on NumPy."""
-    from lzeebe.derivation import frames
-
     s = d.symbols
     m = len(s.q) + 3
     att = s.theta if form == "euler" else s.quat
@@ -331,15 +309,7 @@ def main(argv=None):
     ap.add_argument("--map", type=int, default=1000, help="columns N of f.map(N)")
     ap.add_argument("--forms", nargs="+", default=["quaternion", "euler"])
     args = ap.parse_args(argv)
-
-    from lzeebe.derivation.derive import derive
-    from lzeebe.derivation.model import ModelDescription
-
-    print(
-        f"machine: {platform.machine()}, nproc {os.cpu_count()}, python "
-        f"{platform.python_version()}, sympy {sp.__version__}, casadi {ca.__version__}, "
-        f"numpy {np.__version__}; repeats {args.repeat} (medians)"
-    )
+    print(machine_line(f"repeats {args.repeat} (medians)"))
     d = derive(ModelDescription(3))
     with tempfile.TemporaryDirectory() as tmp:
         cbin = CompiledC(Path(tmp))
