@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 CASE   ?= 1
 
-.PHONY: install test test-fast lint format derive check-generated audit simulate bench validate clean
+.PHONY: install test test-fast lint format derive check-generated audit docs simulate bench validate clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -38,6 +38,9 @@ check-generated: $(STAMP)
 
 audit: $(STAMP)
 	$(VENV)/bin/lzeebe derive --report
+
+docs: $(STAMP)
+	$(PY) -c "from lzeebe.runtime.scenario import scenario_doc; open('docs/scenario.md', 'w').write(scenario_doc())"
 
 simulate: $(STAMP)
 	$(VENV)/bin/lzeebe simulate scenarios/case$(CASE).toml

@@ -25,7 +25,8 @@ def initial_state(craft: Spacecraft, model: Model, euler: Model) -> np.ndarray:
     boom count, whose ``dcm`` and ``jac_f_x`` turn θ and θ̇ into [ℓ] and ω.
 
     frame = "orbital": ω = [Θ](θ)θ̇ + Ωℓ_c (Eq. 57), with [Θ]⁻¹ read off the block ∂θ̇/∂ω of the
-    generated ∂f/∂x; frame = "inertial": ω = 0.
+    generated ∂f/∂x; frame = "inertial": ω = omega_deg_s (body axes, relative to inertial
+    space; zero by default).
     """
     ini = craft.scenario.initial
     lay = euler.layout
@@ -36,7 +37,7 @@ def initial_state(craft: Spacecraft, model: Model, euler: Model) -> np.ndarray:
     xe = lay.assemble(np.zeros(lay.n_q), np.zeros(3), q, theta)
     ell = np.array(euler.call("dcm", xe))
     if ini.frame == "inertial":
-        omega = np.zeros(3)
+        omega = np.radians(ini.omega_deg_s)
     else:
         xe[lay.p] = p_rate
         jac = np.array(euler.call("jac_f_x", xe, 0.0, pvec, 0.0))

@@ -117,11 +117,15 @@ SCHEMA: tuple[Key, ...] = (
     Key("environment.damping", "bool", True, "", "", "structural damping of the booms"),
     # [initial]
     Key("initial.frame", "choice", "orbital", "", "",
-        "orbital: θ and θ̇ relative to the orbital axes abc; inertial: zero inertial angular "
-        "velocity at t = 0", choices=("orbital", "inertial")),
+        "orbital: θ and θ̇ relative to the orbital axes abc; inertial: the body's angular "
+        "velocity relative to inertial space is omega_deg_s (zero by default)",
+        choices=("orbital", "inertial")),
     Key("initial.theta_deg", "list", 0.0, "deg", "", "θ1, θ2, θ3", length="3"),
     Key("initial.theta_rate_deg_s", "list", 0.0, "deg/s", "",
         "θ̇1, θ̇2, θ̇3 (frame = orbital; must be zero for inertial)", length="3"),
+    Key("initial.omega_deg_s", "list", 0.0, "deg/s", "",
+        "ω_x, ω_y, ω_z: body-axis angular velocity relative to inertial space (frame = "
+        "inertial; must be zero for orbital)", length="3"),
     Key("initial.q", "list", 0.0, "m·kg^½", "", "modal coordinates q1 … q2n (or tip_deflection_m)",
         length="2n", one_of="initial deflection"),
     Key("initial.tip_deflection_m", "list", OPTIONAL, "m", "",
@@ -375,6 +379,15 @@ class _Resolver:
                     'expected zeros (or leave it out) with initial.frame = "inertial"; '
                     'use frame = "orbital" to give rates',
                 )
+        if ini.get("frame") == "orbital" and ok("initial.omega_deg_s"):
+            if any(ini["omega_deg_s"]):
+                self.fail(
+                    "initial.omega_deg_s",
+                    f"initial.omega_deg_s = {_show(ini['omega_deg_s'])}: expected zeros (or "
+                    'leave it out) with initial.frame = "orbital", where the rates are '
+                    'theta_rate_deg_s; use frame = "inertial" to give an inertial angular '
+                    "velocity",
+                )
         euler = s["run"].get("attitude") == "euler"
         if euler and ok("initial.theta_deg", "run.attitude"):
             theta1 = ini["theta_deg"][0]
@@ -518,6 +531,14 @@ def load_scenario(source, overrides=()) -> Scenario:
     if problems:
         raise ScenarioError(p, problems)
     return Scenario.from_dict(resolved)
+
+
+def scenario_doc() -> str:
+    """docs/scenario.md: a title, a line on where it comes from, and :func:`schema_markdown`."""
+    return (
+        "# Scenario keys\n\nGenerated from the schema in `runtime/scenario.py` "
+        "(`schema_markdown()`, `make docs`); units are in the key names.\n\n" + schema_markdown()
+    )
 
 
 def schema_markdown() -> str:

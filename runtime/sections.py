@@ -145,6 +145,7 @@ class InitialSection:
     frame: str  # "orbital" or "inertial"
     theta_deg: tuple[float, float, float]
     theta_rate_deg_s: tuple[float, float, float]
+    omega_deg_s: tuple[float, float, float]  # frame = "inertial": ω relative to inertial space
     q: tuple[float, ...] | None
     tip_deflection_m: tuple[float, ...] | None
     q_rate: tuple[float, ...]

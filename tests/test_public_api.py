@@ -35,3 +35,12 @@ def test_docstring_examples_run(name, tmp_path, monkeypatch):
     for test in finder.find(obj, name, globs={"lzeebe": lzeebe, "np": np}):
         runner.run(test)
     assert runner.failures == 0, f"{name}: {runner.failures} failing example(s)"
+
+
+def test_docs_scenario_md_is_the_schema():
+    from pathlib import Path
+
+    from lzeebe.runtime.scenario import scenario_doc
+
+    doc = Path(__file__).resolve().parents[1] / "docs" / "scenario.md"
+    assert doc.read_text(encoding="utf-8") == scenario_doc(), "run `make docs`"
