@@ -103,6 +103,35 @@ def _show(args) -> int:
     return 0 if run.finished else 1
 
 
+def _study(args) -> int:
+    import lzeebe.study as study_api
+
+    try:
+        st = study_api.load_study(args.study)
+        out = Path(args.out) if args.out else study_api.default_folder(st)
+        from lzeebe.runtime.study_engine import run_study
+
+        _, summary = run_study(
+            st,
+            out,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            resume=args.resume,
+            progress=not args.quiet,
+            keep_runs=args.keep_runs,
+        )
+    except (study_api.StudyError, *_user_errors()) as exc:
+        print(f"lzeebe study: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:  # e.g. a scheduler address that does not answer
+        print(f"lzeebe study: {exc}", file=sys.stderr)
+        return 2
+    if not args.quiet:
+        print(study_api.text_report(summary))
+        print(f"wrote {out}/")
+    return 0 if summary["failed"] == 0 and summary["missing"] == 0 else 1
+
+
 def _linearize(args) -> int:
     import lzeebe
     from lzeebe.runtime.linearize import strict_json
@@ -158,6 +187,22 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.add_argument("--quiet", action="store_true", help="no progress bar, no chatter")
     s.set_defaults(func=_simulate)
+    st = sub.add_parser("study", help="a capture study: many runs over sampled injections, on Dask")
+    st.add_argument("study", help="study TOML file (../shared/spec/study.md)")
+    st.add_argument("--out", help="output folder (default runs/study-<name>)")
+    engine = st.add_mutually_exclusive_group()
+    engine.add_argument(
+        "--workers", type=int, metavar="N", help="local worker processes (default: CPUs)"
+    )
+    engine.add_argument(
+        "--scheduler", metavar="ADDRESS", help="an existing Dask scheduler, tcp://HOST:PORT"
+    )
+    st.add_argument("--resume", action="store_true", help="run only the runs not yet in DIR")
+    st.add_argument(
+        "--keep-runs", action="store_true", help="also save every run's files in DIR/runs/"
+    )
+    st.add_argument("--quiet", action="store_true", help="no progress bar, no report")
+    st.set_defaults(func=_study)
     show = sub.add_parser("show", help="the summary of a run folder (says so if the run died)")
     show.add_argument("folder", help="a folder written by lzeebe simulate")
     show.set_defaults(func=_show)

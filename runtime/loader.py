@@ -13,6 +13,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -176,15 +177,48 @@ def model_folder(n_booms: int, generated_dir: Path = GENERATED_DIR) -> Path:
     return folder
 
 
+@contextmanager
+def _cache_lock(folder: Path):
+    """An exclusive lock on the cache folder (fcntl where there is one): processes that start
+    together compile each library once, the others wait and find it built."""
+    folder.mkdir(parents=True, exist_ok=True)
+    try:
+        import fcntl
+    except ImportError:  # not POSIX: each process compiles to its own temporary file
+        yield
+        return
+    with open(folder / ".lock", "w") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
+
+
 def _compiled_libraries(manifest: Manifest) -> dict | None:
-    """library → compiled .so path (compiling on first use), or None without a compiler."""
-    libs = {}
-    for lib, src in manifest.c_sources.items():
-        so = cache_root() / manifest.digest[:16] / (Path(src).stem + ".so")
-        if not so.exists() and not _compile(manifest.folder / src, so):
-            return None
-        libs[lib] = so
+    """library → compiled .so path (compiling on first use, once per machine), or None without
+    a compiler."""
+    folder = cache_root() / manifest.digest[:16]
+    libs = {lib: folder / (Path(src).stem + ".so") for lib, src in manifest.c_sources.items()}
+    if all(so.exists() for so in libs.values()):
+        return libs
+    with _cache_lock(folder):
+        for lib, src in manifest.c_sources.items():
+            if not libs[lib].exists() and not _compile(manifest.folder / src, libs[lib]):
+                return None
     return libs
+
+
+def _signature(folder: Path) -> tuple:
+    """What a loaded model depends on in its folder: every file's name, size and mtime."""
+    return tuple(
+        (p.name, st.st_size, st.st_mtime_ns)
+        for p in sorted(Path(folder).iterdir())
+        if p.is_file() and (st := p.stat())
+    )
+
+
+_LOADED: dict = {}  # (arguments, folder signature, derivation signature) → Model
 
 
 def load_model(
@@ -215,6 +249,27 @@ def load_model(
     if backend not in BACKENDS:
         raise ModelError(f"backend {backend!r}: expected one of {', '.join(BACKENDS)}")
     folder = model_folder(n_booms, generated_dir)
+    # One load per process for the same files (a study loads it once per worker); any change
+    # to generated/ or derivation/ is a new key, checked again.
+    derivation = _signature(DERIVATION_DIR) if staleness_check and DERIVATION_DIR.is_dir() else ()
+    memo = (
+        str(folder.resolve()),
+        n_booms,
+        form,
+        backend,
+        None if keys is None else tuple(keys),
+        staleness_check,
+        str(cache_root()),
+        _signature(folder),
+        derivation,
+    )
+    if memo not in _LOADED:
+        _LOADED[memo] = _load(folder, n_booms, form, backend, keys, staleness_check)
+    return _LOADED[memo]
+
+
+def _load(folder, n_booms, form, backend, keys, staleness_check) -> Model:
+    """load_model without the memo."""
     try:
         manifest = Manifest.read(folder)
     except ManifestError as exc:

@@ -36,7 +36,9 @@ __all__ = [
     "ScenarioError",
     "load_scenario",
     "resolve_scenario",
+    "satisfies",
     "scenario_path",
+    "schema_key",
     "schema_markdown",
     "shipped_scenarios",
 ]
@@ -417,6 +419,31 @@ def _parse_value(text: str):
         return tomllib.loads(f"v = {text}")["v"]
     except tomllib.TOMLDecodeError:
         return text.strip()
+
+
+def schema_key(dotted: str) -> Key | None:
+    """The schema entry of a dotted scenario key as ``--set`` takes it (``run.orbits``,
+    ``booms.EI_N_m2`` for every boom, ``booms[2].tip_mass_kg``), or None if there is none."""
+    head, _, field = dotted.strip().partition(".")
+    if head.startswith("booms[") and head.endswith("]"):
+        head = "booms"
+    return _KEYS.get(f"booms.{field}" if head == "booms" else dotted.strip())
+
+
+def unknown_key_message(dotted: str) -> str:
+    """'unknown key X; did you mean Y?' for a dotted key that :func:`schema_key` does not know."""
+    head, _, field = dotted.partition(".")
+    generic = f"booms.{field}" if head.startswith("booms") else dotted
+    table, _, leaf = generic.rpartition(".")
+    names = [p[len(table) + 1 :] for p in _KEYS if table and p.startswith(table + ".")]
+    prefix = dotted.rpartition(".")[0] + "."
+    near = _suggest(leaf, names, prefix) if names else _suggest(generic, _KEYS)
+    return f"unknown scenario key {dotted}{near}"
+
+
+def satisfies(key: Key, value: float) -> bool:
+    """Whether a number meets the key's bound (``> 0``, ``>= 0``, ``in [0, 1]``)."""
+    return bool(_CHECKS[key.check](value))
 
 
 def _apply_override(data: dict, item: str, overridden: set[str]) -> str | None:

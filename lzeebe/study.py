@@ -1,0 +1,75 @@
+"""Capture studies: many runs over sampled injection conditions, on Dask distributed.
+
+    import lzeebe.study
+    table = lzeebe.study.run("studies/capture-case1.toml", workers=2)   # pandas, one row a run
+    table["captured"].mean()
+
+A study file (../shared/spec/study.md) names a base scenario, fixed overrides ([set]),
+distributions over scenario keys ([vary]), the capture criterion ([capture]) and the capture
+map's two quantities ([report] map). ``lzeebe study STUDY.toml`` is the same from the command
+line. The results: DIR/results.csv (a row per run), DIR/summary.json (the capture probability
+with its 95 % Wilson interval), DIR/capture_map.png, DIR/final_tilt.png and a copy of the study.
+
+On a cluster: start a Dask scheduler and workers there (dask-jobqueue's SLURMCluster or
+PBSCluster, or a Kubernetes deployment) and pass its address (``scheduler="tcp://host:8786"``),
+or a ``distributed.Client`` of your own (``client=``); every worker needs lzeebe installed.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from lzeebe.runtime.study_engine import run_study
+from lzeebe.runtime.study_file import Study, StudyError, load_study
+from lzeebe.runtime.study_report import text_report
+
+__all__ = ["Study", "StudyError", "default_folder", "load_study", "run", "text_report"]
+
+
+def default_folder(study: Study) -> Path:
+    """runs/study-<name>."""
+    return Path("runs") / f"study-{study.name}"
+
+
+def run(
+    study,
+    client=None,
+    *,
+    out=None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    resume: bool = False,
+    progress: bool = False,
+    keep_runs: bool = False,
+):
+    """Run a study and return its results as a pandas DataFrame (one row per run, sorted by run).
+
+    study: a study file's path, a mapping with its tables, or a :class:`Study`.
+    client: a ``distributed.Client`` to run on; without it, ``scheduler`` (an address) or a
+        LocalCluster of ``workers`` processes (default: the CPU count) started and stopped here.
+    out: the study's folder (default runs/study-<name>); ``resume`` continues the study there,
+        running only the runs not yet in its results.csv (StudyError if it holds another study).
+    keep_runs: also save every run's files under out/runs/.
+
+    The summary (capture probability, interval, timings) is out/summary.json; the text report is
+    ``text_report(json.load(open(out/"summary.json")))``.
+
+    >>> table = lzeebe.study.run({"scenario": "case2b", "runs": 4, "seed": 3,
+    ...     "set": {"run.orbits": 1}, "vary": {"orbit.sun_longitude_deg": {"uniform": [0, 360]}},
+    ...     "capture": {"final_orbits": 0.5}}, out="s", workers=1)
+    >>> len(table), int(table["captured"].sum())
+    (4, 4)
+    """
+    st = study if isinstance(study, Study) else load_study(study)
+    folder = default_folder(st) if out is None else Path(out)
+    table, _ = run_study(
+        st,
+        folder,
+        client=client,
+        workers=workers,
+        scheduler=scheduler,
+        resume=resume,
+        progress=progress,
+        keep_runs=keep_runs,
+    )
+    return table

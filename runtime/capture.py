@@ -1,0 +1,126 @@
+"""Is a run captured in the gravity-gradient equilibrium? The classification of one trajectory.
+
+The spacecraft's axis of largest principal inertia (undeformed, q = 0: for the report's
+spacecraft the normal to the boom plane) points along the orbit normal in the planar
+gravity-gradient equilibrium. Its tilt from the orbit normal, at every output instant, decides:
+
+- ``captured``: the tilt stays within ``cone_deg`` throughout the last ``final_orbits``;
+- ``first_capture_orbit``: the start (in orbits) of the first stretch of ``final_orbits`` spent
+  within the cone (None if none);
+- ``fraction_in_cone``: the fraction of output instants within the cone;
+- ``sun_coverage``: the fraction of 48 equal-area cells of the body-fixed unit sphere (4 bands
+  equal in z, 12 sectors in longitude) that the Sun line visited while sunlit — the report's
+  "exposed to the sun in a random-like fashion".
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import ephemeris
+from .spacecraft import Spacecraft
+
+__all__ = ["COVERAGE_CELLS", "Capture", "classify", "coverage_cell", "tilt_deg"]
+
+_BANDS, _SECTORS = 4, 12
+COVERAGE_CELLS = _BANDS * _SECTORS
+
+
+@dataclass(frozen=True)
+class Capture:
+    """The classification of one run."""
+
+    captured: bool
+    first_capture_orbit: float | None
+    fraction_in_cone: float
+    final_tilt_deg: float
+    initial_tilt_deg: float
+    final_spin_rate_deg_s: float  # |ω − Ω ĉ|: the body's rate relative to the orbital axes
+    sun_coverage: float
+
+
+def principal_axis(inertia: np.ndarray) -> np.ndarray:
+    """The unit axis (body components) of the largest principal moment of ``inertia``."""
+    w, v = np.linalg.eigh(0.5 * (inertia + inertia.T))
+    return v[:, int(np.argmax(w))]
+
+
+def tilt_deg(axis: np.ndarray, normal_body: np.ndarray) -> np.ndarray:
+    """Angle between an axis (either sense) and the orbit normal's body components (n, 3)."""
+    cos = np.abs(normal_body @ axis) / np.linalg.norm(normal_body, axis=-1)
+    return np.degrees(np.arccos(np.clip(cos, 0.0, 1.0)))
+
+
+def coverage_cell(u: np.ndarray) -> np.ndarray:
+    """The equal-area cell (0 … 47) of unit vectors u (n, 3): band by z, sector by longitude."""
+    band = np.clip(((u[:, 2] + 1.0) * 0.5 * _BANDS).astype(int), 0, _BANDS - 1)
+    lon = np.mod(np.arctan2(u[:, 1], u[:, 0]), 2 * math.pi)
+    sector = np.clip((lon / (2 * math.pi) * _SECTORS).astype(int), 0, _SECTORS - 1)
+    return band * _SECTORS + sector
+
+
+def _orbital_axes(geom, t: np.ndarray) -> np.ndarray:
+    """(n, 3, 3): rows a (radial), b, c (orbit normal) in inertial components."""
+    r = ephemeris.spacecraft_position(geom, t)
+    a = r / np.linalg.norm(r, axis=-1, keepdims=True)
+    c = np.broadcast_to(ephemeris.orbit_to_inertial(geom)[:, 2], a.shape)
+    b = np.cross(c, a)
+    return np.stack([a, b, c], axis=1)
+
+
+def first_window(inside: np.ndarray, t: np.ndarray, window_s: float) -> float | None:
+    """The first instant from which ``inside`` holds for at least ``window_s``."""
+    if not inside.any():
+        return None
+    edges = np.flatnonzero(np.diff(np.concatenate(([0], inside.astype(int), [0]))))
+    for start, stop in zip(edges[::2], edges[1::2], strict=True):  # runs of True: [start, stop)
+        if t[stop - 1] - t[start] >= window_s - 1e-9:
+            return float(t[start])
+    return None
+
+
+def classify(
+    craft: Spacecraft,
+    model,
+    t: np.ndarray,
+    x: np.ndarray,
+    nu: np.ndarray,
+    cone_deg: float,
+    final_orbits: float,
+) -> Capture:
+    """Classify the states ``x`` (n, nx) at the instants ``t`` of a run of ``craft`` with
+    ``model`` (whose ``dcm`` and ``inertia`` functions it uses); ``nu``: the sunlit fraction."""
+    lay = model.layout
+    pvec = craft.parameter_vector(model.parameters)
+    x_rigid = x[0].copy()
+    x_rigid[lay.q] = 0.0
+    axis = principal_axis(np.array(model.call("inertia", x_rigid, pvec)))
+    rows = len(t)
+    ell = np.array(model["dcm"].map(rows)(x.T)).T.reshape(rows, 3, 3).transpose(0, 2, 1)
+    normal_body = ell[:, :, 2]  # ĉ in body components: the third column of [ℓ]
+    tilt = tilt_deg(axis, normal_body)
+    inside = tilt <= cone_deg
+    period = craft.orbital_period_s
+    window = final_orbits * period
+    last = t >= t[-1] - window + 1e-9
+    captured = bool(t[-1] - t[0] >= window - 1e-9 and inside[last].all())
+    first = first_window(inside, t, window)
+    spin = x[-1, lay.omega] - craft.orbital_rate_rad_s * normal_body[-1]
+    # the Sun line (Earth → Sun, −ŝ) in body components, while sunlit
+    sun_inertial = -ephemeris.sun_direction(craft.geometry, t)
+    sun_abc = np.einsum("nij,nj->ni", _orbital_axes(craft.geometry, t), sun_inertial)
+    sun_body = np.einsum("nij,nj->ni", ell, sun_abc)
+    lit = np.asarray(nu) > 0.5
+    cells = np.unique(coverage_cell(sun_body[lit])) if lit.any() else np.array([])
+    return Capture(
+        captured=captured,
+        first_capture_orbit=None if first is None else first / period,
+        fraction_in_cone=float(inside.mean()),
+        final_tilt_deg=float(tilt[-1]),
+        initial_tilt_deg=float(tilt[0]),
+        final_spin_rate_deg_s=float(np.degrees(np.linalg.norm(spin))),
+        sun_coverage=len(cells) / COVERAGE_CELLS,
+    )

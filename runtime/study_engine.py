@@ -1,0 +1,236 @@
+"""Running a study on Dask distributed: batches of runs as tasks, results appended as they come.
+
+- The engine is a Dask ``Client``: by default on a ``LocalCluster`` of ``workers`` processes
+  (one thread each), or on any scheduler address (a Slurm/PBS cluster started with dask-jobqueue,
+  a Kubernetes deployment), or on a client the caller made.
+- Runs are grouped into batches of a few seconds, so that the scheduler's overhead stays small.
+  A run's sample depends only on (seed, run), so results do not depend on how runs are grouped,
+  on the worker count or on the order they finish.
+- The generated C is compiled once per machine before the workers start (and under a lock if a
+  worker ever has to); each worker process loads the model once.
+- A worker that dies mid-study loses only the batch it held: Dask runs it again elsewhere. Every
+  finished batch is appended to results.csv at once, as complete lines, and fsynced: nothing
+  finished is lost on Ctrl-C or a crash, and ``resume`` runs only what is missing.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import logging
+import math
+import os
+import shutil
+import time
+from pathlib import Path
+
+from .loader import load_model
+from .outputs import atomic_write_json, atomic_write_text
+from .run import writable_folder
+from .study_file import Study, StudyError
+from .study_report import capture_map, summary, tilt_histogram
+from .study_run import RESULT_COLUMNS, run_batch
+
+__all__ = ["ResultsFile", "batches", "run_study"]
+
+TASK_SECONDS = 4.0  # aim for tasks of about this long
+
+
+def estimated_run_s(study: Study) -> float:
+    """A rough cost of one run (seconds), for choosing the batch size: about 20 ms an orbit for
+    three booms at rtol 1e-9, plus the run's set-up."""
+    orbits = study.base.duration_s / study.base.orbit.period_s
+    return 0.05 + 0.02 * orbits * study.base.n_booms / 3.0
+
+
+def batches(todo: list[int], size: int) -> list[list[int]]:
+    return [todo[i : i + size] for i in range(0, len(todo), size)]
+
+
+def batch_size(study: Study, n_todo: int, workers: int) -> int:
+    """Runs per task: about TASK_SECONDS of work, and at least 4 tasks per worker when the study
+    is small, so that the workers share it evenly."""
+    if study.batch_size is not None:
+        return study.batch_size
+    by_time = max(1, round(TASK_SECONDS / estimated_run_s(study)))
+    by_share = max(1, math.ceil(n_todo / (4 * max(1, workers))))
+    return max(1, min(by_time, by_share))
+
+
+class ResultsFile:
+    """results.csv: a header, then rows appended a batch at a time (one write, fsynced)."""
+
+    def __init__(self, path: Path, columns: list[str], resume: bool):
+        self.path, self.columns = Path(path), columns
+        if not (resume and self.path.exists()):
+            atomic_write_text(self.path, ",".join(columns) + "\n")
+
+    def done(self) -> set[int]:
+        """The runs already in the file (complete lines only)."""
+        import pandas as pd
+
+        text = self.path.read_text(encoding="utf-8")
+        text = text[: text.rfind("\n") + 1]
+        if text.count("\n") <= 1:
+            return set()
+        table = pd.read_csv(io.StringIO(text))
+        return set(int(k) for k in table["run"])
+
+    def append(self, rows: list[dict]) -> None:
+        buf = io.StringIO()
+        writer = csv.writer(buf, lineterminator="\n")
+        for row in rows:
+            writer.writerow([_cell(row.get(c)) for c in self.columns])
+        fd = os.open(self.path, os.O_WRONLY | os.O_APPEND)
+        try:
+            data = memoryview(buf.getvalue().encode("utf-8"))
+            while data:
+                data = data[os.write(fd, data) :]
+            os.fsync(fd)
+        finally:
+            os.close(fd)
+
+    def table(self):
+        import pandas as pd
+
+        table = pd.read_csv(self.path, keep_default_na=False, na_values=[""])
+        table["stopped_reason"] = table["stopped_reason"].fillna("").astype(str)
+        return table
+
+
+def _cell(v) -> str:
+    if v is None:
+        return ""
+    if isinstance(v, bool):
+        return str(int(v))
+    if isinstance(v, float):
+        return repr(v) if math.isfinite(v) else ""
+    return str(v)
+
+
+def _client(workers: int | None, scheduler: str | None):
+    """(client, cluster or None, worker count)."""
+    from distributed import Client, LocalCluster
+
+    if scheduler:
+        client = Client(scheduler)
+        return client, None, max(1, len(client.scheduler_info().get("workers", {})))
+    n = workers or os.cpu_count() or 1
+    cluster = LocalCluster(
+        n_workers=n,
+        threads_per_worker=1,
+        processes=True,
+        dashboard_address=None,
+        silence_logs=logging.ERROR,
+    )
+    return Client(cluster), cluster, n
+
+
+def _check_resume(out: Path, study: Study) -> None:
+    saved = out / "study.json"
+    if not saved.exists():
+        raise StudyError(out, ["--resume: no study.json here: nothing to resume"])
+    digest = json.loads(saved.read_text(encoding="utf-8")).get("digest")
+    if digest != study.digest:
+        raise StudyError(
+            out,
+            [
+                f"--resume: {out} holds a different study (its study.json differs from "
+                f"{study.path or 'this study'}); use another --out, or drop --resume to start over"
+            ],
+        )
+
+
+def run_study(
+    study: Study,
+    out,
+    *,
+    client=None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    resume: bool = False,
+    progress: bool = False,
+    keep_runs: bool = False,
+):
+    """Run ``study`` into the folder ``out``; return (results table, summary dict)."""
+    import pandas as pd
+
+    t0 = time.perf_counter()
+    out = writable_folder(out)
+    if resume:
+        _check_resume(out, study)
+    atomic_write_json(out / "study.json", {"digest": study.digest, "study": json.loads(study.text)})
+    if study.path is not None:
+        shutil.copy2(study.path, out / "study.toml")
+    columns = ["run", *study.columns(), *RESULT_COLUMNS]
+    results = ResultsFile(out / "results.csv", columns, resume)
+    done = results.done() if resume else set()
+    todo = [k for k in range(study.runs) if k not in done]
+    load_model(study.base.n_booms, study.base.run.attitude)  # compile once, before the workers
+    keep_dir = str(out / "runs") if keep_runs else None
+    own = client is None
+    cluster, n_workers, interrupted = None, 1, False
+    cluster_start = time.perf_counter()
+    if own:
+        client, cluster, n_workers = _client(workers, scheduler)
+    else:
+        n_workers = max(1, len(client.scheduler_info().get("workers", {})))
+    cluster_start = time.perf_counter() - cluster_start
+    size = batch_size(study, len(todo), n_workers)
+    bar = _bar(study, len(done), progress)
+    compute = 0.0
+    w_start = time.perf_counter()
+    try:
+        from distributed import as_completed
+
+        remote = client.scatter(study, broadcast=True)
+        futures = [
+            client.submit(run_batch, remote, ks, keep_dir, pure=False, retries=2)
+            for ks in batches(todo, size)
+        ]
+        for fut in as_completed(futures):
+            rows = fut.result()
+            results.append(rows)
+            compute += sum(r["wall_s"] for r in rows)
+            if bar is not None:
+                bar.update(len(rows))
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        if bar is not None:
+            bar.close()
+        if own:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    wall = time.perf_counter() - w_start
+    table = results.table().sort_values("run", kind="stable").reset_index(drop=True)
+    s = summary(
+        study,
+        table,
+        workers=n_workers,
+        wall_s=wall,
+        compute_s=compute,
+        cluster_start_s=cluster_start,
+        batch_size=size,
+        total_wall_s=time.perf_counter() - t0,
+        interrupted=interrupted,
+        scheduler_overhead=(1.0 - compute / (wall * n_workers)) if wall > 0 else None,
+    )
+    atomic_write_json(out / "summary.json", s)
+    capture_map(table, study.map, out / "capture_map.png", study.name)
+    tilt_histogram(table, study.capture_cone_deg, out / "final_tilt.png", study.name)
+    if interrupted:
+        raise KeyboardInterrupt
+    return pd.DataFrame(table), s
+
+
+def _bar(study: Study, done: int, progress: bool):
+    import sys
+
+    if not progress or not sys.stderr.isatty():
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=study.runs, initial=done, unit="run", desc=study.name, file=sys.stderr)

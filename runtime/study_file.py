@@ -1,0 +1,400 @@
+"""Study files (../shared/spec/study.md): read, validate the whole of it, and make the scenario
+of each run.
+
+Every mistake is found before anything runs and reported at once, each naming the file and the
+key: unknown keys at any level, unknown scenario keys in [set] and [vary], unknown
+distributions, reversed bounds, runs ≤ 0, a missing base scenario, a distribution whose values
+fall outside the key's bounds, cone_deg outside (0, 90).
+"""
+
+from __future__ import annotations
+
+import copy
+import difflib
+import hashlib
+import json
+import math
+import tomllib
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+from .sampling import DISTRIBUTIONS, Distribution, draw
+from .scenario import (
+    ScenarioError,
+    load_scenario,
+    satisfies,
+    scenario_path,
+    schema_key,
+    unknown_key_message,
+)
+from .sections import Scenario
+
+__all__ = ["MAP_QUANTITIES", "Study", "StudyError", "load_study"]
+
+_TOP = {"name", "scenario", "runs", "seed", "set", "vary", "capture", "report", "engine"}
+_CAPTURE = {"cone_deg", "final_orbits"}
+_REPORT = {"map"}
+_ENGINE = {"batch_size"}
+#: quantities a capture map can be drawn over, besides the varied keys
+MAP_QUANTITIES = ("omega_magnitude_deg_s", "initial_tilt_deg")
+
+
+class StudyError(Exception):
+    """Every problem found in one study file, with the file's path."""
+
+    def __init__(self, path, problems):
+        self.path = str(path)
+        self.problems = list(problems)
+        super().__init__(str(self))
+
+    def __str__(self):
+        n = len(self.problems)
+        head = f"study {self.path}: {n} problem{'s' if n != 1 else ''}:"
+        return "\n".join([head, *(f"  - {p}" for p in self.problems)])
+
+
+@dataclass(frozen=True)
+class Study:
+    """A validated study: the base scenario (with [set] applied), the distributions of [vary],
+    the capture criterion and the map's two quantities."""
+
+    name: str
+    path: Path | None  # the study file (None for a mapping)
+    scenario_file: Path
+    base: Scenario  # the base scenario with [set] applied
+    set: tuple[str, ...]  # the [set] overrides, as --set strings
+    vary: tuple[Distribution, ...]
+    runs: int
+    seed: int
+    capture_cone_deg: float
+    capture_final_orbits: float
+    map: tuple[str, str]
+    batch_size: int | None  # runs per task; None: chosen from the run's length
+    text: str  # the study as canonical JSON (what --resume compares)
+
+    @property
+    def digest(self) -> str:
+        return hashlib.sha256(self.text.encode()).hexdigest()
+
+    def sample(self, k: int) -> dict:
+        """Run k's values of the varied keys."""
+        return draw(self.vary, self.seed, k)
+
+    def overrides(self, k: int) -> list[str]:
+        """Run k's --set strings (on top of the base scenario)."""
+        return [f"{key}={json.dumps(value)}" for key, value in self.sample(k).items()]
+
+    def scenario(self, k: int) -> Scenario:
+        """The scenario of run k."""
+        return load_scenario(self.base.to_dict(), self.overrides(k))
+
+    def columns(self) -> list[str]:
+        """results.csv's columns for the varied keys: list components as key[1], key[2], …"""
+        cols = []
+        for d in self.vary:
+            n = 3 if d.kind in ("rotation", "isotropic") else d.size
+            cols += [d.key] if n is None else [f"{d.key}[{i}]" for i in range(1, n + 1)]
+        return cols
+
+
+def _suggest(word, names) -> str:
+    near = difflib.get_close_matches(word, list(names), n=1, cutoff=0.6)
+    return f"; did you mean {near[0]}?" if near else ""
+
+
+def _unknown(table: dict, allowed: set, where: str, problems: list) -> None:
+    for k in table:
+        if k not in allowed:
+            problems.append(f"{where}{k}: unknown key{_suggest(k, allowed)}")
+
+
+def _number(value, label: str, problems: list, check=lambda v: True, expect="a number"):
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        problems.append(f"{label} = {value!r}: expected {expect}")
+        return None
+    if not check(value):
+        problems.append(f"{label} = {value!r}: expected {expect}")
+        return None
+    return value
+
+
+def _base_list_length(base: Scenario, key: str) -> int | None:
+    """The length of a list key in the base scenario (None: a number)."""
+    node = base.to_dict()
+    head, _, field = key.partition(".")
+    if head.startswith("booms"):
+        value = node["booms"][0].get(field)
+    else:
+        value = node.get(head, {}).get(field)
+    return len(value) if isinstance(value, list) else None
+
+
+def _distribution(key: str, spec, base: Scenario, label: str, problems: list):
+    """A Distribution from one [vary] entry, or None (problems recorded)."""
+    k = schema_key(key)
+    if k is None:
+        problems.append(f"{label}: {unknown_key_message(key)}")
+        return None
+    if not isinstance(spec, dict) or len(spec) != 1:
+        problems.append(
+            f"{label} = {spec!r}: expected one distribution, e.g. {{ uniform = [a, b] }} "
+            f"({', '.join(DISTRIBUTIONS)})"
+        )
+        return None
+    ((kind, args),) = spec.items()
+    if kind not in DISTRIBUTIONS:
+        problems.append(
+            f"{label}: unknown distribution {kind!r}{_suggest(kind, DISTRIBUTIONS)} "
+            f"(expected one of {', '.join(DISTRIBUTIONS)})"
+        )
+        return None
+    if k.kind not in ("number", "list"):
+        problems.append(f"{label}: {key} is not a numeric key ({k.kind}); give it in [set]")
+        return None
+    size = _base_list_length(base, key) if k.kind == "list" else None
+    if kind == "rotation":
+        if key != "initial.theta_deg" or args not in ("uniform", True):
+            problems.append(f'{label}: rotation = "uniform" is for initial.theta_deg only')
+            return None
+        return Distribution(key, kind, (), size)
+    if kind == "isotropic" and (size != 3):
+        problems.append(f"{label}: isotropic is for a 3-vector key (initial.omega_deg_s)")
+        return None
+    if kind == "choice":
+        ok = (
+            isinstance(args, list)
+            and args
+            and all(
+                isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+                for v in args
+            )
+        )
+        if not ok:
+            problems.append(f"{label}: choice = {args!r}: expected a non-empty list of numbers")
+            return None
+        dist = Distribution(key, kind, tuple(float(v) for v in args), size)
+    else:
+        pair = isinstance(args, list) and len(args) == 2
+        if not pair or not all(
+            isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+            for v in args
+        ):
+            what = "[mean, sd]" if kind == "normal" else "[low, high]"
+            problems.append(f"{label}: {kind} = {args!r}: expected {what}, two numbers")
+            return None
+        a, b = float(args[0]), float(args[1])
+        if kind == "normal" and b < 0:
+            problems.append(f"{label}: normal = {args!r}: the standard deviation must be ≥ 0")
+            return None
+        if kind != "normal" and a > b:
+            problems.append(f"{label}: {kind} = {args!r}: reversed bounds; write [{b:g}, {a:g}]")
+            return None
+        if kind in ("loguniform", "isotropic") and a <= 0 and kind == "loguniform":
+            problems.append(f"{label}: loguniform = {args!r}: expected bounds > 0")
+            return None
+        if kind == "isotropic" and a < 0:
+            problems.append(f"{label}: isotropic = {args!r}: magnitudes must be ≥ 0")
+            return None
+        dist = Distribution(key, kind, (a, b), size)
+    support = dist.support()
+    if support is not None and k.check:
+        lo, hi = support
+        if not (satisfies(k, lo) and satisfies(k, hi)):
+            shown = "unbounded" if math.isinf(lo) else f"[{lo:g}, {hi:g}]"
+            problems.append(
+                f"{label}: {kind} = {list(args)!r} gives values in {shown}, but {key} must be "
+                f"{k.check}{(' ' + k.unit) if k.unit else ''}; narrow the distribution"
+            )
+            return None
+    return dist
+
+
+def _read(source) -> tuple[dict, Path | None, Path]:
+    """(the study as a dict, its file or None, the folder relative paths start from)."""
+    if isinstance(source, Mapping):
+        return copy.deepcopy(dict(source)), None, Path.cwd()
+    path = Path(source)
+    try:
+        with path.open("rb") as f:
+            return tomllib.load(f), path, path.parent
+    except FileNotFoundError:
+        raise StudyError(path, [f"file not found: {path}"]) from None
+    except tomllib.TOMLDecodeError as e:
+        raise StudyError(path, [f"TOML syntax error: {e}"]) from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise StudyError(path, [f"cannot read the file: {e}"]) from None
+
+
+def load_study(source) -> Study:
+    """Read and validate a study file (or a mapping with its tables); StudyError lists every
+    problem found, each naming the file and the key. Nothing is run.
+
+    >>> study = lzeebe.study.load_study({"scenario": "case1", "runs": 10, "vary": {
+    ...     "initial.theta_deg": {"rotation": "uniform"}}})
+    >>> study.runs, study.columns()
+    (10, ['initial.theta_deg[1]', 'initial.theta_deg[2]', 'initial.theta_deg[3]'])
+    """
+    data, path, folder = _read(source)
+    where = path if path is not None else "<mapping>"
+    problems: list[str] = []
+    _unknown(data, _TOP, "", problems)
+    name = data.get("name", path.stem if path is not None else "study")
+    if not isinstance(name, str) or not name.strip() or any(c in name for c in "/\\"):
+        problems.append(f"name = {name!r}: expected a non-empty string without '/' or '\\'")
+    runs = _number(
+        data.get("runs"),
+        "runs",
+        problems,
+        lambda v: v >= 1 and v == int(v),
+        "a whole number of runs ≥ 1",
+    )
+    seed = _number(
+        data.get("seed", 0),
+        "seed",
+        problems,
+        lambda v: v >= 0 and v == int(v),
+        "a whole number ≥ 0",
+    )
+    capture = data.get("capture", {})
+    report = data.get("report", {})
+    engine = data.get("engine", {})
+    for label, table, allowed in (
+        ("capture", capture, _CAPTURE),
+        ("report", report, _REPORT),
+        ("engine", engine, _ENGINE),
+    ):
+        if not isinstance(table, dict):
+            problems.append(f"{label}: expected a table [{label}]")
+        else:
+            _unknown(table, allowed, f"{label}.", problems)
+    capture = capture if isinstance(capture, dict) else {}
+    cone = _number(
+        capture.get("cone_deg", 20.0),
+        "capture.cone_deg",
+        problems,
+        lambda v: 0 < v < 90,
+        "an angle in (0, 90) degrees",
+    )
+    final = _number(
+        capture.get("final_orbits", 5.0),
+        "capture.final_orbits",
+        problems,
+        lambda v: v > 0,
+        "a number of orbits > 0",
+    )
+    engine = engine if isinstance(engine, dict) else {}
+    batch = engine.get("batch_size")
+    if batch is not None:
+        batch = _number(
+            batch,
+            "engine.batch_size",
+            problems,
+            lambda v: v >= 1 and v == int(v),
+            "a whole number ≥ 1",
+        )
+    # the base scenario, with [set]
+    base, scenario_file = None, None
+    if "scenario" not in data:
+        problems.append(
+            "scenario: missing; give the base scenario's file (relative to the "
+            'study file) or a shipped scenario\'s name, e.g. scenario = "case1"'
+        )
+    elif not isinstance(data["scenario"], str):
+        problems.append(f"scenario = {data['scenario']!r}: expected a file name")
+    else:
+        given = Path(data["scenario"])
+        scenario_file = given if given.is_absolute() else folder / given
+        if not scenario_file.exists():
+            scenario_file = scenario_path(data["scenario"])
+        if not scenario_file.exists():
+            problems.append(f"scenario = {data['scenario']!r}: no such file ({scenario_file})")
+            scenario_file = None
+    set_table = data.get("set", {})
+    if not isinstance(set_table, dict):
+        problems.append("set: expected a table [set] of dotted scenario keys")
+        set_table = {}
+    set_items = []
+    for key, value in set_table.items():
+        if schema_key(key) is None:
+            problems.append(f'set."{key}": {unknown_key_message(key)}')
+        else:
+            set_items.append(f"{key}={json.dumps(value)}")
+    if scenario_file is not None:
+        try:
+            base = load_scenario(scenario_file, set_items)
+        except ScenarioError as exc:
+            problems += [f"[set] on {scenario_file}: {p}" for p in exc.problems]
+    vary_table = data.get("vary", {})
+    if not isinstance(vary_table, dict):
+        problems.append("vary: expected a table [vary] of dotted scenario keys")
+        vary_table = {}
+    vary = []
+    if base is not None:
+        for key, spec in vary_table.items():
+            d = _distribution(key, spec, base, f'vary."{key}"', problems)
+            if d is not None:
+                vary.append(d)
+        if base.run.attitude == "euler" and any(d.kind == "rotation" for d in vary):
+            problems.append(
+                'vary."initial.theta_deg": a uniform rotation needs '
+                'run.attitude = "quaternion" (the Euler form stops near θ1 = ±90°)'
+            )
+    report = report if isinstance(report, dict) else {}
+    varied = [d.key for d in vary]
+    default_map = (varied + list(MAP_QUANTITIES))[:2] if len(varied) < 2 else varied[:2]
+    quantities = report.get("map", default_map if vary else list(MAP_QUANTITIES))
+    if not (
+        isinstance(quantities, list)
+        and len(quantities) == 2
+        and all(isinstance(q, str) for q in quantities)
+    ):
+        problems.append(f"report.map = {quantities!r}: expected two quantity names")
+        quantities = list(MAP_QUANTITIES)
+    else:
+        columns = set(MAP_QUANTITIES)
+        for d in vary:
+            columns.add(d.key)
+        for q in quantities:
+            base_key = q.split("[")[0] if q.endswith("]") else q
+            if q not in columns and base_key not in columns:
+                problems.append(
+                    f"report.map: {q!r} is neither a varied key nor one of "
+                    f"{', '.join(MAP_QUANTITIES)}"
+                )
+    if not problems and base is not None:
+        # a sample that makes the scenario invalid is the study file's mistake: try the first
+        try:
+            load_scenario(
+                base.to_dict(),
+                [f"{k}={json.dumps(v)}" for k, v in draw(vary, int(seed), 0).items()],
+            )
+        except ScenarioError as exc:
+            problems += [
+                f"vary: run 0's sample makes the scenario invalid: {p}" for p in exc.problems
+            ]
+    if problems:
+        raise StudyError(where, problems)
+    canonical = {
+        "name": name,
+        "scenario": base.to_dict(),
+        "runs": int(runs),
+        "seed": int(seed),
+        "vary": [[d.key, d.kind, list(d.args), d.size] for d in vary],
+        "capture": [cone, final],
+    }
+    return Study(
+        name=name,
+        path=path,
+        scenario_file=Path(scenario_file),
+        base=base,
+        set=tuple(set_items),
+        vary=tuple(vary),
+        runs=int(runs),
+        seed=int(seed),
+        capture_cone_deg=float(cone),
+        capture_final_orbits=float(final),
+        map=(quantities[0], quantities[1]),
+        batch_size=None if batch is None else int(batch),
+        text=json.dumps(canonical, sort_keys=True),
+    )

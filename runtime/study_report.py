@@ -1,0 +1,136 @@
+"""What a study tells: the capture probability with its 95 % Wilson interval, the capture map
+over two quantities, the histogram of the final tilt, and a short text report."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+from scipy.stats import binomtest
+
+from .outputs import _atomic_write
+
+__all__ = ["capture_map", "summary", "text_report", "tilt_histogram", "wilson_interval"]
+
+
+def wilson_interval(captured: int, n: int) -> tuple[float, float]:
+    """The 95 % Wilson score interval of captured/n (SciPy); (0, 1) when n = 0."""
+    if n == 0:
+        return 0.0, 1.0
+    ci = binomtest(int(captured), int(n)).proportion_ci(confidence_level=0.95, method="wilson")
+    return float(ci.low), float(ci.high)
+
+
+def summary(study, table, *, workers: int, wall_s: float, compute_s: float, **extra) -> dict:
+    """summary.json of a study from its results table (pandas)."""
+    done = table[table["finished"] == 1]
+    captured = int(done["captured"].sum())
+    n = len(done)
+    low, high = wilson_interval(captured, n)
+    core_hours = workers * wall_s / 3600.0
+    return {
+        "name": study.name,
+        "runs": study.runs,
+        "completed": n,
+        "failed": int(len(table) - n),
+        "missing": int(study.runs - len(table)),
+        "captured": captured,
+        "capture_probability": captured / n if n else None,
+        "ci95": [low, high],
+        "workers": workers,
+        "wall_s": wall_s,
+        "runs_per_core_hour": n / core_hours if core_hours > 0 else None,
+        "run_compute_s": compute_s,
+        "seed": study.seed,
+        "cone_deg": study.capture_cone_deg,
+        "final_orbits": study.capture_final_orbits,
+        **extra,
+    }
+
+
+def _figure(size=(7.5, 5.5)):
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=size, dpi=110)
+    return fig, fig.add_subplot(1, 1, 1)
+
+
+def _save(fig, path: Path) -> None:
+    _atomic_write(path, lambda fh: fig.savefig(fh, format="png", dpi=110))
+
+
+def capture_map(table, quantities: tuple[str, str], path: Path, title: str, bins: int = 8):
+    """Capture probability (colour) with the runs' counts, binned over two quantities."""
+    done = table[table["finished"] == 1]
+    fig, ax = _figure()
+    qx, qy = quantities
+    if len(done) and qx in done and qy in done:
+        x, y = done[qx].to_numpy(float), done[qy].to_numpy(float)
+        cap = done["captured"].to_numpy(float)
+        ex = np.linspace(x.min(), x.max() + 1e-12, bins + 1)
+        ey = np.linspace(y.min(), y.max() + 1e-12, bins + 1)
+        count, _, _ = np.histogram2d(x, y, [ex, ey])
+        hits, _, _ = np.histogram2d(x, y, [ex, ey], weights=cap)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            prob = np.where(count > 0, hits / count, np.nan)
+        mesh = ax.pcolormesh(ex, ey, prob.T, vmin=0, vmax=1, cmap="viridis", shading="flat")
+        fig.colorbar(mesh, ax=ax, label="capture probability")
+        for i in range(bins):
+            for j in range(bins):
+                if count[i, j]:
+                    ax.text(
+                        0.5 * (ex[i] + ex[i + 1]),
+                        0.5 * (ey[j] + ey[j + 1]),
+                        f"{int(hits[i, j])}/{int(count[i, j])}",
+                        ha="center",
+                        va="center",
+                        fontsize=7,
+                        color="white" if (prob[i, j] < 0.5) else "black",
+                    )
+    else:
+        ax.text(0.5, 0.5, "no finished runs", ha="center", transform=ax.transAxes)
+    ax.set_xlabel(qx)
+    ax.set_ylabel(qy)
+    ax.set_title(f"{title}: captured / runs per cell")
+    _save(fig, path)
+
+
+def tilt_histogram(table, cone_deg: float, path: Path, title: str) -> None:
+    """Histogram of the final tilt from the orbit normal, the capture cone marked."""
+    done = table[table["finished"] == 1]
+    fig, ax = _figure((7.5, 4.5))
+    ax.hist(done["final_tilt_deg"].to_numpy(float), bins=np.linspace(0, 90, 37), color="C0")
+    ax.axvline(cone_deg, color="C3", linestyle="--", label=f"cone {cone_deg:g}°")
+    # isotropic axes would give a density ∝ sin(tilt): the tumbling reference
+    n = len(done)
+    if n:
+        t = np.linspace(0, 90, 200)
+        ax.plot(t, n * 2.5 * np.radians(1) * np.sin(np.radians(t)), "k:", label="random axis")
+    ax.set_xlabel("final tilt of the largest-inertia axis from the orbit normal [deg]")
+    ax.set_ylabel("runs")
+    ax.set_title(title)
+    ax.legend()
+    _save(fig, path)
+
+
+def text_report(s: dict) -> str:
+    """The lines `lzeebe study` prints at the end."""
+    p = s["capture_probability"]
+    lo, hi = s["ci95"]
+    prob = "—" if p is None else f"{p:.3f} (95 % Wilson interval {lo:.3f}–{hi:.3f})"
+    rate = s["runs_per_core_hour"]
+    return "\n".join(
+        [
+            f"study {s['name']}: {s['completed']} of {s['runs']} runs finished, "
+            f"{s['failed']} failed, {s['missing']} not run",
+            f"  captured (within {s['cone_deg']:g}° of the orbit normal over the last "
+            f"{s['final_orbits']:g} orbits): {s['captured']}; probability {prob}",
+            f"  {s['workers']} workers, wall {s['wall_s']:.1f} s"
+            + ("" if rate is None else f", {rate:,.0f} runs per core-hour"),
+        ]
+    )
+
+
+def finite_or_none(v):
+    return None if isinstance(v, float) and not math.isfinite(v) else v

@@ -1,0 +1,94 @@
+"""One run of a study, and a batch of them: what a Dask worker executes. Each run is simulated in
+memory and classified there; nothing is written unless the study keeps its runs."""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .capture import classify
+from .run import simulate
+from .study_file import Study
+
+__all__ = ["RESULT_COLUMNS", "run_batch", "run_one"]
+
+#: results.csv's columns after `run` and the varied keys (../shared/spec/study.md)
+RESULT_COLUMNS = (
+    "omega_magnitude_deg_s",
+    "initial_tilt_deg",
+    "captured",
+    "first_capture_orbit",
+    "fraction_in_cone",
+    "final_tilt_deg",
+    "final_spin_rate_deg_s",
+    "max_tip_deflection_m",
+    "sun_coverage",
+    "finished",
+    "stopped_reason",
+    "wall_s",
+)
+
+
+def _sample_columns(study: Study, sample: dict) -> dict:
+    """The varied keys' values as results.csv columns (list components as key[i])."""
+    out = {}
+    for key, value in sample.items():
+        if isinstance(value, list):
+            out.update({f"{key}[{i}]": v for i, v in enumerate(value, 1)})
+        else:
+            out[key] = value
+    return out
+
+
+def run_one(study: Study, k: int, keep_dir: Path | None = None) -> dict:
+    """Simulate and classify run k; a run that fails is a row with finished = 0 and why."""
+    w0 = time.perf_counter()
+    sample = study.sample(k)
+    row: dict = {"run": k, **_sample_columns(study, sample)}
+    try:
+        sc = study.scenario(k)
+        run = simulate(sc)
+        if keep_dir is not None:
+            run.save(Path(keep_dir) / f"run{k:06d}")
+        i = run.integration
+        cap = classify(
+            run.spacecraft,
+            run.model,
+            i.t,
+            i.x,
+            i.nu,
+            study.capture_cone_deg,
+            study.capture_final_orbits,
+        )
+        omega0 = float(np.degrees(np.linalg.norm(i.x[0, run.model.layout.omega])))
+        finished = run.finished and math.isclose(
+            run.summary["t_end_s"], sc.duration_s, rel_tol=1e-12, abs_tol=1e-9
+        )
+        row.update(
+            {
+                "omega_magnitude_deg_s": omega0,
+                "initial_tilt_deg": cap.initial_tilt_deg,
+                "captured": int(cap.captured) if finished else 0,
+                "first_capture_orbit": cap.first_capture_orbit,
+                "fraction_in_cone": cap.fraction_in_cone,
+                "final_tilt_deg": cap.final_tilt_deg,
+                "final_spin_rate_deg_s": cap.final_spin_rate_deg_s,
+                "max_tip_deflection_m": run.summary["max_tip_deflection_m"],
+                "sun_coverage": cap.sun_coverage,
+                "finished": int(finished),
+                "stopped_reason": run.summary["stopped_reason"] or "",
+            }
+        )
+    except Exception as exc:  # one bad run is a row that says why, not a lost study
+        row.update({c: None for c in RESULT_COLUMNS})
+        row.update({"captured": 0, "finished": 0, "stopped_reason": f"{type(exc).__name__}: {exc}"})
+    row["wall_s"] = time.perf_counter() - w0
+    return row
+
+
+def run_batch(study: Study, runs: list[int], keep_dir: str | None = None) -> list[dict]:
+    """Runs in order; the unit of work a Dask worker receives (a few seconds of it)."""
+    return [run_one(study, k, Path(keep_dir) if keep_dir else None) for k in runs]
