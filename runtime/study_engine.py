@@ -95,7 +95,7 @@ class ResultsFile:
         import pandas as pd
 
         table = pd.read_csv(self.path, keep_default_na=False, na_values=[""])
-        table["stopped_reason"] = table["stopped_reason"].fillna("").astype(str)
+        table["stopped_reason"] = ["" if pd.isna(v) else str(v) for v in table["stopped_reason"]]
         return table
 
 

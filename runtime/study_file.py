@@ -119,15 +119,9 @@ def _number(value, label: str, problems: list, check=lambda v: True, expect="a n
     return value
 
 
-def _base_list_length(base: Scenario, key: str) -> int | None:
-    """The length of a list key in the base scenario (None: a number)."""
-    node = base.to_dict()
-    head, _, field = key.partition(".")
-    if head.startswith("booms"):
-        value = node["booms"][0].get(field)
-    else:
-        value = node.get(head, {}).get(field)
-    return len(value) if isinstance(value, list) else None
+def _list_length(base: Scenario, key) -> int:
+    """The length of a list key for the base scenario: 3, or two per boom."""
+    return 3 if key.length == "3" else 2 * base.n_booms
 
 
 def _distribution(key: str, spec, base: Scenario, label: str, problems: list):
@@ -152,7 +146,7 @@ def _distribution(key: str, spec, base: Scenario, label: str, problems: list):
     if k.kind not in ("number", "list"):
         problems.append(f"{label}: {key} is not a numeric key ({k.kind}); give it in [set]")
         return None
-    size = _base_list_length(base, key) if k.kind == "list" else None
+    size = _list_length(base, k) if k.kind == "list" else None
     if kind == "rotation":
         if key != "initial.theta_deg" or args not in ("uniform", True):
             problems.append(f'{label}: rotation = "uniform" is for initial.theta_deg only')
