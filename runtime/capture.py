@@ -22,6 +22,7 @@ import numpy as np
 
 from . import ephemeris
 from .spacecraft import Spacecraft
+from .trajectory import dcm
 
 __all__ = ["COVERAGE_CELLS", "Capture", "classify", "coverage_cell", "tilt_deg"]
 
@@ -98,8 +99,7 @@ def classify(
     x_rigid = x[0].copy()
     x_rigid[lay.q] = 0.0
     axis = principal_axis(np.array(model.call("inertia", x_rigid, pvec)))
-    rows = len(t)
-    ell = np.array(model["dcm"].map(rows)(x.T)).T.reshape(rows, 3, 3).transpose(0, 2, 1)
+    ell = dcm(model, x)
     normal_body = ell[:, :, 2]  # ĉ in body components: the third column of [ℓ]
     tilt = tilt_deg(axis, normal_body)
     inside = tilt <= cone_deg

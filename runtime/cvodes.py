@@ -126,14 +126,19 @@ class Cvodes:
 
         def accept(grid, is_output, xf, nu):
             """Keep the output instants of (grid, xf); return a reason to stop, or None."""
-            for tt, keep, xx in zip(grid, is_output, xf, strict=True):
-                if euler and abs(xx[th1]) > EULER_LIMIT_RAD:
-                    return euler_limit_message(xx[th1], tt)
-                if not np.all(np.isfinite(xx)):
-                    return f"the state became non-finite near t = {tt:.6g} s"
-                if keep:
-                    rows.add(tt, xx, nu)
-            return None
+            xf = np.asarray(xf)
+            bad = ~np.isfinite(xf).all(axis=1)
+            if euler:
+                bad |= np.abs(xf[:, th1]) > EULER_LIMIT_RAD
+            stop = int(np.argmax(bad)) if bad.any() else len(grid)
+            keep = np.flatnonzero(np.asarray(is_output[:stop], dtype=bool))
+            rows.add_block(np.asarray(grid, dtype=float)[keep], xf[keep], nu)
+            if stop == len(grid):
+                return None
+            tt, xx = grid[stop], xf[stop]
+            if not np.all(np.isfinite(xx)):
+                return f"the state became non-finite near t = {tt:.6g} s"
+            return euler_limit_message(xx[th1], tt)
 
         try:
             for seg in schedule.segments():

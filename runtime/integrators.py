@@ -62,6 +62,18 @@ class Collector:
         if self.sink is not None and len(self._t) >= self.block_rows:
             self.flush()
 
+    def add_block(self, t: np.ndarray, x: np.ndarray, nu: float) -> None:
+        """Instants t (n,) with states x (n, nx), all at the sunlit fraction ν."""
+        if not len(t):
+            return
+        self._t.extend(float(v) for v in t)
+        self._x.extend(np.array(x, dtype=float, copy=True))
+        self._nu.extend([float(nu)] * len(t))
+        self.rows += len(t)
+        self.last = (self._t[-1], self._x[-1], self._nu[-1])
+        if self.sink is not None and len(self._t) >= self.block_rows:
+            self.flush()
+
     def arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         return (
             np.array(self._t),

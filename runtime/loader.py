@@ -158,6 +158,15 @@ class Model:
 
         return compiled_function(self, key) or _CasadiEvaluator(self.functions[key])
 
+    def mapped(self, key, n: int) -> ca.Function:
+        """``key`` evaluated at ``n`` points at once (CasADi's map), built once per size."""
+        cache = self.__dict__.setdefault("_maps", {})
+        if (key, n) not in cache:
+            if len(cache) > 64:
+                cache.clear()
+            cache[key, n] = self.functions[key].map(n)
+        return cache[key, n]
+
     def call(self, key, *args):
         """Evaluate a function numerically; one output → ndarray, several → tuple of them."""
         out = self.functions[key](*args)

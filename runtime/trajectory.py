@@ -60,17 +60,21 @@ class Unwrap:
 
 def _euler_angles(model: Model, x: np.ndarray) -> np.ndarray:
     """θ1..θ3 at each row of x (from [ℓ] in the quaternion form), not yet unwrapped."""
-    rows = len(x)
     if model.form == "euler":
         return x[:, model.layout.attitude]
-    ell = np.array(model["dcm"].map(rows)(x.T)).T.reshape(rows, 3, 3).transpose(0, 2, 1)
-    return euler_from_dcm(ell)
+    return euler_from_dcm(dcm(model, x))
+
+
+def dcm(model: Model, x: np.ndarray) -> np.ndarray:
+    """[ℓ] at each row of x: (rows, 3, 3), body components of abc in its columns."""
+    rows = len(x)
+    return np.array(model.mapped("dcm", rows)(x.T)).T.reshape(rows, 3, 3).transpose(0, 2, 1)
 
 
 def _tip_deflections(model: Model, x: np.ndarray, pvec: np.ndarray) -> np.ndarray:
     """(rows, 2n): v1, w1, v2, w2, … from the generated ``tips``."""
     rows, n = len(x), model.n_booms
-    _, defl = model["tips"].map(rows)(x.T, pvec)
+    _, defl = model.mapped("tips", rows)(x.T, pvec)
     # map() lays the 2 × n blocks side by side: column r·n + i is boom i at instant r.
     return np.array(defl).reshape(2, rows, n).transpose(1, 2, 0).reshape(rows, 2 * n)
 
@@ -121,7 +125,7 @@ class TrajectoryBlocks:
         if craft.scenario.environment.shadow == "cylindrical":
             dark = np.asarray(ephemeris.in_shadow(craft.geometry, t), dtype=float)
             table[:, sl["shadow"]] = dark
-        jac = model["jacobi"].map(rows)(x.T, np.asarray(t, dtype=float), self.pvec)
+        jac = model.mapped("jacobi", rows)(x.T, np.asarray(t, dtype=float), self.pvec)
         table[:, sl["jacobi"]] = np.array(jac).ravel()
         return table
 
