@@ -35,8 +35,6 @@ __all__ = [
     "write_trajectory_csv",
 ]
 
-#: File names written by :func:`plot_run`, in the order it returns them.
-PLOT_FILES = ("angles.png", "angular_velocity.png", "tip_deflections.png", "jacobi.png")
 
 _TMP_SUFFIX = ".tmp"
 

@@ -92,7 +92,7 @@ def test_euler_and_quaternion_forms_agree(d3):
     n = len(d3.symbols.q)
     x, t, p, nu = random_point(d3, "euler", rng)
     ell = np.array(fe.functions["dcm"](x))
-    from lzeebe.runtime.spacecraft import quaternion_from_dcm
+    from lzeebe.runtime.attitude import quaternion_from_dcm
 
     e = quaternion_from_dcm(ell)
     xq = np.concatenate([x[: 2 * n + 3], e])

@@ -36,7 +36,7 @@ import pytest
 import sympy as sp
 
 from lzeebe.derivation import forces, frames
-from lzeebe.derivation.model import ModelDescription
+from lzeebe.derivation.symbols import ModelDescription
 from lzeebe.runtime.ephemeris import (
     EARTH_SUN_RATE_RAD_S,
     OrbitGeometry,
@@ -45,6 +45,8 @@ from lzeebe.runtime.ephemeris import (
     spacecraft_position,
     sun_direction,
 )
+from lzeebe.runtime.scenario import load_scenario
+from lzeebe.runtime.spacecraft import Spacecraft
 
 SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
 CASES = {"case1": "case1.toml", "case2a": "case2a.toml", "case2b": "case2b.toml"}
@@ -177,6 +179,18 @@ def test_scenarios_and_sun_rate():
     assert np.allclose(deg["case1"], (0.0, 60.0, 0.0, 23.44, 0.0))
     assert np.allclose(deg["case2b"], (0.0, 60.0, 0.0, 23.44, 0.0))
     assert np.allclose(deg["case2a"], (0.0, 66.5, 180.0, 23.44, 90.0))
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_the_spacecraft_geometry_is_the_scenario_orbit(name):
+    """What a run finds its shadow with (Spacecraft.geometry) is the orbit of the file, as read
+    independently above; the comparisons below therefore hold for the runs."""
+    craft = Spacecraft.from_scenario(load_scenario(SCENARIOS / CASES[name]))
+    want = GEOMETRIES[name]
+    for f in dataclasses.fields(OrbitGeometry):
+        assert math.isclose(
+            getattr(craft.geometry, f.name), getattr(want, f.name), rel_tol=1e-15, abs_tol=1e-300
+        ), f.name
 
 
 def test_orbit_to_inertial_matrix(geom):

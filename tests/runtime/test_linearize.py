@@ -2,35 +2,35 @@
 (computed here from the boom data, independently of the generated inertia), the boom modes, the
 static deflection, and the CLI's handling of a bad file."""
 
-import argparse
+import dataclasses
 import json
 import math
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
-from lzeebe.runtime.linearize import linearize, run_command
+import lzeebe
+from lzeebe.cli import main
+from lzeebe.runtime.linearize import Linearization, Mode, linearize
 from lzeebe.runtime.modes import boom_mode
-from lzeebe.runtime.scenario import load_scenario, orbital_rate_rad_s
+from lzeebe.runtime.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
 CASE2A = ROOT / "scenarios" / "case2a.toml"
 STIFF = ["booms.EI_N_m2=5e6", "environment.damping=false"]
 
 
-def inertia_xyz(s: dict) -> tuple[float, float, float]:
+def inertia_xyz(s) -> tuple[float, float, float]:
     """Ix, Iy, Iz of the undeformed spacecraft in the orbital axes, from the scenario alone."""
-    h = s["hub"]["inertia_kg_m2"]
-    ix, iy, iz = h["xx"], h["yy"], h["zz"]
-    for b in s["booms"]:
-        r0, ell = b["root_radius_m"], b["length_m"]
-        j = (
-            b["mass_per_length_kg_m"] * ((r0 + ell) ** 3 - r0**3) / 3
-            + b["tip_mass_kg"] * (r0 + ell) ** 2
-        )
-        beta = math.radians(b["angle_deg"])
+    h = s.hub.inertia_kg_m2
+    ix, iy, iz = h.xx, h.yy, h.zz
+    for b in s.booms:
+        r0, ell = b.root_radius_m, b.length_m
+        j = b.mass_per_length_kg_m * ((r0 + ell) ** 3 - r0**3) / 3 + b.tip_mass_kg * (r0 + ell) ** 2
+        beta = math.radians(b.angle_deg)
         ix += j * math.sin(beta) ** 2
         iy += j * math.cos(beta) ** 2
         iz += j
@@ -60,13 +60,13 @@ def most(out: dict, group: str, n: int = 1) -> list[dict]:
 @pytest.fixture(scope="module")
 def nominal():
     s = load_scenario(CASE2A)
-    return s, linearize(s)
+    return s, linearize(s).to_dict()
 
 
 def test_stiff_out_of_plane_matches_rigid_theory_and_pitch_is_neutral():
     s = load_scenario(CASE2A, STIFF)
-    out = linearize(s)
-    omega = orbital_rate_rad_s(s)
+    out = linearize(s).to_dict()
+    omega = s.orbit.orbital_rate_rad_s
     ix, iy, iz = inertia_xyz(s)
     rig = out["rigid_reference"]
     assert rig["Ix_kg_m2"] == pytest.approx(ix, rel=1e-9)
@@ -92,8 +92,8 @@ def test_stiff_out_of_plane_matches_rigid_theory_and_pitch_is_neutral():
 def test_stiff_pitch_with_unequal_hub_matches_rigid_theory():
     hub = ["hub.inertia_kg_m2.xx=8", "hub.inertia_kg_m2.yy=40", "hub.inertia_kg_m2.zz=48"]
     s = load_scenario(CASE2A, STIFF + hub)
-    out = linearize(s)
-    omega = orbital_rate_rad_s(s)
+    out = linearize(s).to_dict()
+    omega = s.orbit.orbital_rate_rad_s
     ix, iy, iz = inertia_xyz(s)
     assert iy - ix == pytest.approx(32.0)
     (pitch,) = most(out, "pitch")
@@ -107,8 +107,8 @@ def test_stiff_pitch_with_unequal_hub_matches_rigid_theory():
 def test_stiff_pitch_unstable_when_vertical_axis_has_the_larger_moment():
     hub = ["hub.inertia_kg_m2.xx=40", "hub.inertia_kg_m2.yy=8", "hub.inertia_kg_m2.zz=48"]
     s = load_scenario(CASE2A, STIFF + hub)
-    out = linearize(s)
-    omega = orbital_rate_rad_s(s)
+    out = linearize(s).to_dict()
+    omega = s.orbit.orbital_rate_rad_s
     ix, iy, iz = inertia_xyz(s)
     unstable = [m for m in out["non_oscillatory"] if m["kind"] == "real (unstable)"]
     assert len(unstable) == 1
@@ -122,16 +122,16 @@ def test_nominal_equilibrium_is_the_static_deflection(nominal):
     eq = out["equilibrium"]
     assert eq["residual_norm"] < 1e-12 * eq["initial_residual_norm"]
     st = eq["state"]
-    omega = orbital_rate_rad_s(s)
+    omega = s.orbit.orbital_rate_rad_s
     assert st["wz"] == pytest.approx(omega, rel=1e-9)
     for k in ("theta1", "theta2", "theta3", "wx", "wy"):
         assert abs(st[k]) < 1e-9
     # in-plane load of the gravity gradient, −3Ω² cosβ sinβ per unit mass and length along the
     # boom: q_{2i−1} ≈ −3Ω² cosβ sinβ b / k (the axial force and centrifugal terms shift it
     # slightly); no out-of-plane deflection
-    for i, b in enumerate(s["booms"]):
-        mode = boom_mode(b["length_m"], b["mass_per_length_kg_m"], b["EI_N_m2"], 1.5, 0.0)
-        beta = math.radians(b["angle_deg"])
+    for i, b in enumerate(s.booms):
+        mode = boom_mode(b.length_m, b.mass_per_length_kg_m, b.EI_N_m2, 1.5, 0.0)
+        beta = math.radians(b.angle_deg)
         q = -3 * omega**2 * math.cos(beta) * math.sin(beta) * mode.b / mode.k
         assert st[f"q{2 * i + 1}"] == pytest.approx(q, rel=0.02, abs=1e-9)
         assert abs(st[f"q{2 * i + 2}"]) < 1e-12
@@ -153,7 +153,7 @@ def test_nominal_boom_and_coupled_frequencies(nominal):
     # x, y, z): ω ≈ ω_boom / √(1 − Σ b² n²/I), far above the clamped frequency
     ix, iy, iz = inertia_xyz(s)
     b2 = boom_mode(25.0, 0.04, 5.0, 1.5, 0.0).b ** 2
-    sin2 = [math.sin(math.radians(b["angle_deg"])) ** 2 for b in s["booms"]]
+    sin2 = [math.sin(math.radians(b.angle_deg)) ** 2 for b in s.booms]
     expect = sorted(
         [
             w_modal / math.sqrt(1 - b2 * sum(sin2) / ix),
@@ -164,7 +164,7 @@ def test_nominal_boom_and_coupled_frequencies(nominal):
     high = sorted(m["omega_rad_s"] for m in modes if m["omega_rad_s"] > 3 * w_modal)
     assert high == pytest.approx(expect, rel=0.01)
     # flexibility barely moves the out-of-plane attitude frequencies
-    omega = orbital_rate_rad_s(s)
+    omega = s.orbit.orbital_rate_rad_s
     got = [m["w"] for m in most(out, "yaw_roll", 2)]
     assert got == pytest.approx(rigid_out_of_plane(ix, iy, iz, omega), rel=1e-3)
 
@@ -173,7 +173,7 @@ def test_nominal_pitch_is_far_below_the_deformed_inertia_rigid_estimate(nominal)
     """§9: putting the deformed inertia into the rigid pitch formula overstates it ~tenfold."""
     s, out = nominal
     (pitch,) = most(out, "pitch")
-    omega = orbital_rate_rad_s(s)
+    omega = s.orbit.orbital_rate_rad_s
     assert pitch["label"] == "pitch"
     assert 1e-3 * omega < pitch["w"] < 0.1 * omega
     deformed = out["rigid_with_deformed_inertia"]["pitch"]["omega_rad_s"]
@@ -181,24 +181,82 @@ def test_nominal_pitch_is_far_below_the_deformed_inertia_rigid_estimate(nominal)
     assert out["rigid_reference"]["pitch"]["omega_rad_s"] == 0.0
 
 
-def test_run_command_prints_table_and_writes_strict_json(tmp_path, capsys):
+def test_linearization_is_typed_data_over_the_same_numbers():
+    s = load_scenario(CASE2A)
+    lin = lzeebe.linearize(s)
+    assert isinstance(lin, Linearization)
+    out = lin.to_dict()
+    assert lin.scenario == s.name == out["scenario"] == "case2a"
+    assert lin.orbital_rate_rad_s == out["orbital_rate_rad_s"] == s.orbit.orbital_rate_rad_s
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        lin.scenario = "other"
+    # the modes, typed, in the order of the dict's
+    assert len(lin.modes) == len(out["modes"]) == 9
+    assert all(isinstance(m, Mode) for m in lin.modes)
+    for m, d in zip(lin.modes, out["modes"], strict=True):
+        assert m.omega_rad_s == d["omega_rad_s"] and m.period_s == d["period_s"]
+        assert m.period_orbits == d["period_orbits"] and m.damping_ratio == d["damping_ratio"]
+        assert m.eigenvalue == complex(*d["eigenvalue"])
+        assert m.label == d["label"] and dict(m.shares) == d["shares"]
+        assert {k: list(v) for k, v in m.shape.items()} == d["shape"]
+        assert m.period_s == pytest.approx(2 * math.pi / m.omega_rad_s, rel=1e-15)
+    np.testing.assert_array_equal(lin.frequencies_rad_s, [m["omega_rad_s"] for m in out["modes"]])
+    assert list(lin.frequencies_rad_s) == sorted(lin.frequencies_rad_s)
+    # the arrays: Euler-form states, the equilibrium, the Jacobian and its eigenvalues
+    assert lin.states == tuple(lzeebe.load_model(3, "euler", backend="serialized").states)
+    assert list(out["equilibrium"]["state"]) == list(lin.states)
+    np.testing.assert_array_equal(lin.equilibrium, list(out["equilibrium"]["state"].values()))
+    assert lin.jacobian.shape == (len(lin.states), len(lin.states))
+    eig = np.linalg.eigvals(lin.jacobian)
+    np.testing.assert_allclose(np.sort_complex(eig), np.sort_complex(lin.eigenvalues), atol=1e-12)
+    assert list(np.abs(lin.eigenvalues)) == sorted(np.abs(lin.eigenvalues))
+    np.testing.assert_array_equal(lin.eigenvalues.real, [z[0] for z in out["eigenvalues"]])
+    np.testing.assert_array_equal(lin.eigenvalues.imag, [z[1] for z in out["eigenvalues"]])
+    for m in lin.modes:  # each mode's eigenvalue is one of the Jacobian's
+        assert np.min(np.abs(lin.eigenvalues - m.eigenvalue)) == 0.0
+    # to_dict() is a copy: changing it does not change the result
+    out["modes"].clear()
+    out["equilibrium"]["state"]["wz"] = 0.0
+    again = lin.to_dict()
+    assert len(again["modes"]) == 9 and again["equilibrium"]["state"]["wz"] != 0.0
+    assert lin.report().startswith("case2a: linearization about the planar gravity-gradient")
+
+
+def run_cli(argv) -> int:
+    """lzeebe.cli.main(argv)'s exit status (it ends in sys.exit)."""
+    with pytest.raises(SystemExit) as done:
+        main(argv)
+    return done.value.code
+
+
+def test_cli_linearize_prints_table_and_writes_strict_json(tmp_path, capsys, nominal):
     path = tmp_path / "lin.json"
-    args = argparse.Namespace(scenario=str(CASE2A), set=[], json=str(path))
-    assert run_command(args) == 0
+    assert run_cli(["linearize", str(CASE2A), "--json", str(path)]) == 0
     text = capsys.readouterr().out
     assert "oscillatory modes" in text and "rigid reference" in text and "nu = 0" in text
+    assert f"wrote {path}" in text
     data = json.loads(path.read_text(), parse_constant=lambda c: pytest.fail(f"{c} in JSON"))
     assert len(data["modes"]) == 9
     assert {"omega_rad_s", "period_s", "period_orbits", "damping_ratio", "label", "shape"} <= set(
         data["modes"][0]
     )
+    # the printed text is the Linearization's report, the JSON its to_dict() made strict
+    lin = linearize(load_scenario(CASE2A))
+    assert text.startswith(lin.report() + "\n")
+    _, out = nominal
+    assert data["modes"] == json.loads(json.dumps(out["modes"]))
 
 
-def test_run_command_bad_override(capsys):
-    args = argparse.Namespace(scenario=str(CASE2A), set=["booms.EI_N_m2=-1"], json=None)
-    assert run_command(args) == 2
-    err = capsys.readouterr().err
-    assert "case2a.toml" in err and "EI_N_m2" in err
+def test_cli_linearize_bad_override(capsys):
+    assert run_cli(["linearize", str(CASE2A), "--set", "booms.EI_N_m2=-1"]) == 2
+    captured = capsys.readouterr()
+    assert "case2a.toml" in captured.err and "EI_N_m2" in captured.err
+    assert "Traceback" not in captured.err and captured.out == ""
+
+
+def test_cli_linearize_accepts_a_shipped_name(capsys):
+    assert run_cli(["linearize", "case2a"]) == 0
+    assert capsys.readouterr().out.startswith("case2a: linearization")
 
 
 def test_cli_bad_file_exits_2_without_traceback(tmp_path):

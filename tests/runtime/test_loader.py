@@ -1,7 +1,11 @@
-"""Tests for lzeebe.runtime.loader: the manifest checks, the two backends, the ODE for CVODES."""
+"""Tests for lzeebe.runtime.loader: the manifest checks, the staleness hash, the two backends,
+the ODE for CVODES."""
 
+import ast
+import io
 import json
 import shutil
+import tokenize
 from pathlib import Path
 
 import casadi as ca
@@ -9,10 +13,12 @@ import numpy as np
 import pytest
 from _states import random_state
 
-from lzeebe.manifest import GENERATED_DIR
-from lzeebe.runtime.loader import FORMS, ModelError, load_model, ode_function
+from lzeebe.manifest import AUDIT_ONLY, DERIVATION_DIR, GENERATED_DIR, Manifest, derivation_hash
+from lzeebe.runtime.cfunc import CFunction
+from lzeebe.runtime.cvodes import ode_function
+from lzeebe.runtime.loader import FORMS, ModelError, check_manifest, load_model
 from lzeebe.runtime.scenario import load_scenario
-from lzeebe.runtime.spacecraft import resolve
+from lzeebe.runtime.spacecraft import Spacecraft
 
 REPO = Path(__file__).resolve().parents[2]
 CASE1 = REPO / "scenarios" / "case1.toml"
@@ -27,9 +33,10 @@ HAVE_CC = shutil.which("cc") is not None or shutil.which("gcc") is not None
 @pytest.fixture(scope="module")
 def pvec_by_form():
     """The Case 1 parameter vector, in the manifest's order (same for both forms)."""
-    res = resolve(load_scenario(CASE1))
+    craft = Spacecraft.from_scenario(load_scenario(CASE1))
     return {
-        form: res.vector(load_model(3, form, backend="serialized").parameters) for form in FORMS
+        form: craft.parameter_vector(load_model(3, form, backend="serialized").parameters)
+        for form in FORMS
     }
 
 
@@ -177,6 +184,163 @@ def test_keys_loads_only_the_functions_asked_for():
         model["f"]
 
 
+def test_staleness_check_false_still_refuses_an_edited_generated_file(tmp_path):
+    gen = copy_generated(tmp_path)
+    target = gen / "booms3" / "quaternion_jac_f_x.casadi"
+    target.write_bytes(target.read_bytes() + b"\n")
+    with pytest.raises(ModelError, match=r"quaternion_jac_f_x\.casadi was changed.*lzeebe derive"):
+        load_model(3, "quaternion", backend="serialized", generated_dir=gen, staleness_check=False)
+
+
+def test_staleness_check_false_still_refuses_another_boom_count_or_casadi(tmp_path):
+    gen = copy_generated(tmp_path)
+    major, minor = ca.__version__.split(".")[:2]
+
+    def change(m):
+        m["model"]["n_booms"] = 4
+        m["versions"]["casadi"] = f"{major}.{int(minor) + 1}.0"
+
+    edit_manifest(gen / "booms3", change)
+    with pytest.raises(ModelError, match=r"for 4 booms, not 3.*made with CasADi"):
+        load_model(3, "euler", backend="serialized", generated_dir=gen, staleness_check=False)
+
+
+def test_a_stale_derivation_hash_is_refused_unless_staleness_check_is_off(tmp_path):
+    gen = copy_generated(tmp_path)
+
+    def change(m):
+        m["derivation_hash"] = "0" * 64
+
+    edit_manifest(gen / "booms3", change)
+    with pytest.raises(ModelError, match=r"derivation/ has changed.*stale.*lzeebe derive"):
+        load_model(3, "quaternion", backend="serialized", generated_dir=gen)
+    model = load_model(
+        3, "quaternion", backend="serialized", generated_dir=gen, staleness_check=False
+    )
+    assert model.nx == 19
+    # check_manifest itself, on the Manifest object
+    manifest = Manifest.read(gen / "booms3")
+    check_manifest(manifest, 3, staleness=False)
+    with pytest.raises(ModelError, match="stale"):
+        check_manifest(manifest, 3)
+    with pytest.raises(ModelError, match="for 3 booms, not 4"):
+        check_manifest(manifest, 4, staleness=False)
+
+
+# --------------------------------------------------------------------------------------------
+# The staleness hash: code tokens of derivation/, not its comments or docstrings
+# --------------------------------------------------------------------------------------------
+
+
+@pytest.fixture
+def derivation_copy(tmp_path) -> Path:
+    """derivation/*.py copied to tmp_path/derivation."""
+    dst = tmp_path / "derivation"
+    dst.mkdir()
+    for src in DERIVATION_DIR.glob("*.py"):
+        shutil.copy2(src, dst / src.name)
+    return dst
+
+
+@pytest.fixture(scope="module")
+def model_dict() -> dict:
+    return dict(Manifest.read(GENERATED_DIR / "booms3").model)
+
+
+def _first_documented_function(tree: ast.AST) -> ast.FunctionDef:
+    return next(
+        n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef) and ast.get_docstring(n)
+    )
+
+
+def _replace_line(source: str, lineno: int, new: str) -> str:
+    lines = source.splitlines(keepends=True)
+    lines[lineno - 1] = new
+    return "".join(lines)
+
+
+def test_derivation_hash_of_the_copy_is_the_manifests(derivation_copy, model_dict):
+    # The control for the edits below: the copy hashes as the committed generated/ says.
+    manifest = Manifest.read(GENERATED_DIR / "booms3")
+    assert derivation_hash(model_dict, derivation_dir=derivation_copy) == manifest.derivation_hash
+    assert derivation_hash(model_dict) == manifest.derivation_hash
+    assert derivation_hash({**model_dict, "damping": False}, derivation_copy) != (
+        manifest.derivation_hash
+    )
+
+
+def test_derivation_hash_ignores_comment_edits(derivation_copy, model_dict):
+    before = derivation_hash(model_dict, derivation_dir=derivation_copy)
+    path = derivation_copy / "symbols.py"
+    src = path.read_text(encoding="utf-8")
+    comment = next(
+        t for t in tokenize.generate_tokens(io.StringIO(src).readline) if t.type == tokenize.COMMENT
+    )
+    line = src.splitlines(keepends=True)[comment.start[0] - 1]
+    edited = _replace_line(src, comment.start[0], line.replace(comment.string, "# edited text"))
+    # and a new comment line, a blank line and an inline comment inside a function body
+    fn = next(n for n in ast.walk(ast.parse(edited)) if isinstance(n, ast.FunctionDef))
+    body_line = edited.splitlines(keepends=True)[fn.body[-1].lineno - 1]
+    indent = body_line[: len(body_line) - len(body_line.lstrip())]
+    edited = _replace_line(
+        edited,
+        fn.body[-1].lineno,
+        f"{indent}# a new comment\n\n{body_line.rstrip()}  # inline\n",
+    )
+    assert edited != src
+    ast.parse(edited)
+    path.write_text(edited, encoding="utf-8")
+    assert derivation_hash(model_dict, derivation_dir=derivation_copy) == before
+
+
+def test_derivation_hash_ignores_docstring_edits(derivation_copy, model_dict):
+    before = derivation_hash(model_dict, derivation_dir=derivation_copy)
+    path = derivation_copy / "derive.py"
+    src = path.read_text(encoding="utf-8")
+    doc = _first_documented_function(ast.parse(src)).body[0].value
+    first = src.splitlines(keepends=True)[doc.lineno - 1]
+    quote = '"""' if '"""' in first else "'''"
+    # two more lines in the function's docstring, and one more in the module's
+    edited = _replace_line(
+        src, doc.lineno, first.replace(quote, quote + "Edited.\n\n    More text. ", 1)
+    )
+    edited = edited.replace(quote, quote + "An edited module docstring.\n\n", 1)
+    assert edited != src
+    tree = ast.parse(edited)
+    assert ast.get_docstring(tree).startswith("An edited module docstring.")
+    assert "More text." in ast.get_docstring(_first_documented_function(tree))
+    path.write_text(edited, encoding="utf-8")
+    assert derivation_hash(model_dict, derivation_dir=derivation_copy) == before
+
+
+@pytest.mark.parametrize("module", ["symbols.py", "derive.py", "codegen.py"])
+def test_derivation_hash_changes_with_a_one_token_code_edit(derivation_copy, model_dict, module):
+    before = derivation_hash(model_dict, derivation_dir=derivation_copy)
+    path = derivation_copy / module
+    src = path.read_text(encoding="utf-8")
+    number = next(
+        t for t in tokenize.generate_tokens(io.StringIO(src).readline) if t.type == tokenize.NUMBER
+    )
+    row, col = number.start
+    line = src.splitlines(keepends=True)[row - 1]
+    bumped = str(int(number.string) + 1) if number.string.isdigit() else number.string + "1"
+    edited = _replace_line(src, row, line[:col] + bumped + line[number.end[1] :])
+    ast.parse(edited)
+    path.write_text(edited, encoding="utf-8")
+    assert derivation_hash(model_dict, derivation_dir=derivation_copy) != before
+
+
+def test_derivation_hash_skips_the_audit_only_modules(derivation_copy, model_dict):
+    before = derivation_hash(model_dict, derivation_dir=derivation_copy)
+    for name in AUDIT_ONLY:
+        path = derivation_copy / name
+        assert path.exists(), name
+        path.write_text(path.read_text(encoding="utf-8") + "\n_EDITED = 1\n", encoding="utf-8")
+    assert derivation_hash(model_dict, derivation_dir=derivation_copy) == before
+    (derivation_copy / "new_module.py").write_text("X = 1\n", encoding="utf-8")
+    assert derivation_hash(model_dict, derivation_dir=derivation_copy) != before
+
+
 # --------------------------------------------------------------------------------------------
 # Backends and derivatives
 # --------------------------------------------------------------------------------------------
@@ -207,6 +371,53 @@ def test_compiled_and_serialized_backends_agree(form, serialized, pvec_by_form):
         worst_f, worst_j = max(worst_f, _rel(fc, fs)), max(worst_j, _rel(jc, js))
     assert worst_f < 1e-12
     assert worst_j < 1e-12
+
+
+def _inputs(model, key, pvec, rng, k):
+    """Arguments for ``key`` by the manifest's input names."""
+    form = model.form
+    values = {
+        "x": random_state(form, rng),
+        "t": float(rng.uniform(0.0, 2e5)),
+        "p": pvec,
+        "nu": float(k % 2),
+    }
+    return [values[name] for name in model.manifest.forms[form].functions[key].inputs]
+
+
+@pytest.mark.skipif(not HAVE_CC, reason="no C compiler: the compiled backend is unavailable")
+@pytest.mark.parametrize("form", FORMS)
+def test_evaluator_gives_the_same_numbers_for_both_backends(form, serialized, pvec_by_form):
+    compiled = load_model(3, form, backend="compiled")
+    ser, pvec = serialized[form], pvec_by_form[form]
+    assert sorted(compiled.functions) == sorted(ser.functions)
+    rng = np.random.default_rng(99)
+    for key in sorted(ser.functions):
+        ev_c, ev_s = compiled.evaluator(key), ser.evaluator(key)
+        # both paths are exercised: ctypes for the compiled model, CasADi for the serialized one
+        assert isinstance(ev_c, CFunction) and not isinstance(ev_s, CFunction), key
+        for k in range(4):
+            args = _inputs(ser, key, pvec, rng, k)
+            got_c, got_s = ev_c(*args), ev_s(*args)  # one call path, the same arguments
+            assert isinstance(got_c, np.ndarray) and isinstance(got_s, np.ndarray)
+            assert got_c.shape == got_s.shape, key
+            first = np.array(ser[key](*args)[0] if ser[key].n_out() > 1 else ser[key](*args))
+            want_shape = (first.shape[0],) if first.shape[1] == 1 else first.shape
+            assert got_s.shape == want_shape, key  # 1-D for a column vector, else 2-D
+            np.testing.assert_allclose(got_s, first.reshape(want_shape), rtol=0, atol=0)
+            scale = max(float(np.max(np.abs(got_s))), 1e-300)
+            assert np.max(np.abs(got_c - got_s)) <= 1e-12 * scale, (key, k)
+
+
+def test_evaluator_of_a_serialized_model_is_its_casadi_function(serialized, pvec_by_form):
+    model, pvec = serialized["euler"], pvec_by_form["euler"]
+    f = model.evaluator("f")
+    x = random_state("euler", np.random.default_rng(5))
+    np.testing.assert_array_equal(
+        f(x, 10.0, pvec, 1.0), model.call("f", x, 10.0, pvec, 1.0).ravel()
+    )
+    with pytest.raises(KeyError):
+        model.evaluator("no_such_function")
 
 
 @pytest.mark.parametrize("form", FORMS)

@@ -122,6 +122,7 @@ def test_windowed_shadow_search_finds_what_one_search_finds():
 @pytest.mark.slow
 def test_memory_does_not_grow_with_the_run(tmp_path):
     peaks = []
+    lzeebe.simulate(lzeebe.load_scenario("case2b", ["run.orbits=1"]), out=tmp_path / "warm")
     for orbits in (5, 40):
         sc = lzeebe.load_scenario("case2b", [f"run.orbits={orbits}"])
         tracemalloc.start()

@@ -1,4 +1,5 @@
-"""Tests for lzeebe.runtime.outputs: atomic files, trajectory.csv layout, JSON, plots."""
+"""Tests for lzeebe.runtime.outputs (atomic files, trajectory.csv layout, JSON),
+lzeebe.runtime.trajectory (the columns) and lzeebe.runtime.plots."""
 
 import json
 import math
@@ -9,16 +10,16 @@ import sys
 import numpy as np
 import pytest
 
+import lzeebe
 from lzeebe.runtime import outputs
 from lzeebe.runtime.outputs import (
-    PLOT_FILES,
     atomic_write_json,
     atomic_write_text,
-    plot_run,
     read_trajectory_csv,
-    trajectory_columns,
     write_trajectory_csv,
 )
+from lzeebe.runtime.plots import PLOT_FILES, plot_run
+from lzeebe.runtime.trajectory import trajectory_columns
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 PERIOD = 5990.0
@@ -75,6 +76,8 @@ def tmp_files(directory):
 
 def test_columns_three_booms_match_interface():
     assert trajectory_columns(3) == INTERFACE_COLUMNS_3
+    assert lzeebe.trajectory_columns is trajectory_columns
+    assert lzeebe.read_trajectory_csv is read_trajectory_csv
 
 
 def test_columns_four_booms():
@@ -319,7 +322,8 @@ def test_no_pyplot_or_sympy_imported(tmp_path):
     code = (
         "import sys\n"
         "import numpy as np\n"
-        "from lzeebe.runtime.outputs import plot_run, trajectory_columns\n"
+        "from lzeebe.runtime.plots import plot_run\n"
+        "from lzeebe.runtime.trajectory import trajectory_columns\n"
         "cols = trajectory_columns(3)\n"
         "data = np.zeros((3, len(cols))); data[:, 0] = [0.0, 1.0, 2.0]\n"
         f"plot_run({str(tmp_path)!r}, 'x', cols, data, 10.0, [(0.5, 1.5)])\n"

@@ -11,11 +11,10 @@ from lzeebe.runtime.scenario import (
     SCHEMA,
     ScenarioError,
     load_scenario,
-    orbit_radius_m,
-    orbital_rate_rad_s,
     resolve_scenario,
     schema_markdown,
 )
+from lzeebe.runtime.sections import Scenario
 
 SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
 
@@ -55,29 +54,34 @@ def one_problem(tmp_path, text, overrides=()):
 @pytest.mark.parametrize("case", ["case1", "case2a", "case2b"])
 def test_shipped_scenarios_load(case):
     s = load_scenario(SCENARIOS / f"{case}.toml")
-    assert s["name"] == case
-    assert [b["angle_deg"] for b in s["booms"]] == [0.0, 120.0, 240.0]
-    assert [b["diffuse_reflection"] for b in s["booms"]] == [0.1, 0.5, 0.9]
-    assert s["run"]["orbits"] == 20.0
-    assert s["initial"]["q"] == [0.0] * 6
+    assert isinstance(s, Scenario)
+    assert s.name == case
+    assert [b.angle_deg for b in s.booms] == [0.0, 120.0, 240.0]
+    assert [b.diffuse_reflection for b in s.booms] == [0.1, 0.5, 0.9]
+    assert s.run.orbits == 20.0
+    assert s.initial.q == (0.0,) * 6
     # each file is complete and explicit: resolving adds no key that the file does not hold
     raw = tomllib.loads((SCENARIOS / f"{case}.toml").read_text(encoding="utf-8"))
-    assert raw == s
+    assert raw == s.to_dict()
 
 
 def test_shipped_cases_follow_the_report():
     c1, c2a, c2b = (load_scenario(SCENARIOS / f"{c}.toml") for c in ("case1", "case2a", "case2b"))
-    assert c1["initial"]["frame"] == "inertial"
-    assert (c1["orbit"]["inclination_deg"], c1["orbit"]["sun_longitude_deg"]) == (60.0, 0.0)
-    o = c2a["orbit"]
-    assert (o["inclination_deg"], o["node_deg"], o["sun_longitude_deg"]) == (66.5, 180.0, 90.0)
-    assert c2a["initial"]["frame"] == "orbital"
-    assert c2b["initial"]["theta_deg"] == [0.0, 5.0, 0.0]
-    assert c2b["orbit"]["inclination_deg"] == 60.0
+    assert c1.initial.frame == "inertial"
+    assert (c1.orbit.inclination_deg, c1.orbit.sun_longitude_deg) == (60.0, 0.0)
+    o = c2a.orbit
+    assert (o.inclination_deg, o.node_deg, o.sun_longitude_deg) == (66.5, 180.0, 90.0)
+    assert c2a.initial.frame == "orbital"
+    assert c2b.initial.theta_deg == (0.0, 5.0, 0.0)
+    assert c2b.orbit.inclination_deg == 60.0
 
 
 def test_defaults_filled(tmp_path):
-    s = load_scenario(write(tmp_path, BOOMS, "minimal.toml"))
+    sc = load_scenario(write(tmp_path, BOOMS, "minimal.toml"))
+    assert sc.name == "minimal"
+    assert sc.orbit.radius_m is None and sc.initial.tip_deflection_m is None
+    assert sc.run.duration_s is None
+    s = sc.to_dict()
     assert s["name"] == "minimal"
     assert s["orbit"]["altitude_m"] == 750e3 and "radius_m" not in s["orbit"]
     assert s["orbit"]["mu_m3_s2"] == 3.986004418e14
@@ -99,9 +103,17 @@ def test_defaults_filled(tmp_path):
     assert env["solar_flux_W_m2"] == 1358.0 and env["speed_of_light_m_s"] == 299792458.0
     assert env["shadow"] == "cylindrical" and env["damping"] is True
     assert s["initial"] == dict(
-        frame="orbital", theta_deg=[0.0] * 3, theta_rate_deg_s=[0.0] * 3, q=[0.0] * 6,
-        q_rate=[0.0] * 6,
+        frame="orbital", theta_deg=[0.0] * 3, theta_rate_deg_s=[0.0] * 3,
+        omega_deg_s=[0.0] * 3, q=[0.0] * 6, q_rate=[0.0] * 6,
     )  # fmt: skip
+    assert list(s["initial"]) == [
+        "frame",
+        "theta_deg",
+        "theta_rate_deg_s",
+        "omega_deg_s",
+        "q",
+        "q_rate",
+    ]
     assert "tip_deflection_m" not in s["initial"]
     assert s["run"] == dict(
         orbits=20.0, output_step_s=10.0, rtol=1e-9, atol=1e-12, attitude="quaternion",
@@ -111,36 +123,54 @@ def test_defaults_filled(tmp_path):
 
 
 def test_every_schema_key_is_resolved(tmp_path):
-    s = load_scenario(write(tmp_path, BOOMS))
+    sc = load_scenario(write(tmp_path, BOOMS))
+    s = sc.to_dict()
+    alternatives = ("orbit.radius_m", "run.duration_s", "initial.tip_deflection_m")
     for k in SCHEMA:
-        if k.path in ("orbit.radius_m", "run.duration_s", "initial.tip_deflection_m"):
+        typed = sc
+        for part in k.path.split("."):
+            typed = getattr(typed, part)
+            typed = typed[0] if part == "booms" else typed
+        if k.path in alternatives:
+            assert typed is None, k.path  # the alternative not given
             continue
+        assert typed is not None, k.path
         node = s
         for part in k.path.split("."):
             node = node["booms"][0] if part == "booms" else node[part]
+        assert node == (list(typed) if isinstance(typed, tuple) else typed), k.path
 
 
 def test_orbit_helpers(tmp_path):
     s = load_scenario(write(tmp_path, BOOMS))
-    assert orbit_radius_m(s) == 7128137.0
-    assert orbital_rate_rad_s(s) == pytest.approx(1.04907e-3, rel=1e-5)
-    assert 2 * math.pi / orbital_rate_rad_s(s) == pytest.approx(5989.3, abs=0.1)
+    assert s.orbit.orbit_radius_m == 7128137.0
+    assert s.orbit.orbital_rate_rad_s == pytest.approx(1.04907e-3, rel=1e-5)
+    assert 2 * math.pi / s.orbit.orbital_rate_rad_s == pytest.approx(5989.3, abs=0.1)
+    assert s.orbit.period_s == 2 * math.pi / s.orbit.orbital_rate_rad_s
+    assert s.duration_s == pytest.approx(20 * s.orbit.period_s, rel=1e-15)
     s = load_scenario(write(tmp_path, "[orbit]\nradius_m = 7.0e6\n" + BOOMS))
-    assert orbit_radius_m(s) == 7.0e6 and "altitude_m" not in s["orbit"]
+    assert s.orbit.orbit_radius_m == 7.0e6 and s.orbit.altitude_m is None
+    assert "altitude_m" not in s.to_dict()["orbit"]
+    assert s.orbit.orbital_rate_rad_s == math.sqrt(3.986004418e14 / 7.0e6**3)
+    s = load_scenario(write(tmp_path, "[run]\nduration_s = 1234\n" + BOOMS))
+    assert s.duration_s == 1234.0 and s.run.orbits is None
 
 
 def test_integers_accepted_as_floats(tmp_path):
     s = load_scenario(write(tmp_path, "[orbit]\naltitude_m = 800000\n" + BOOMS))
-    assert s["orbit"]["altitude_m"] == 800e3 and isinstance(s["orbit"]["altitude_m"], float)
-    assert isinstance(s["booms"][0]["angle_deg"], float)
+    assert s.orbit.altitude_m == 800e3 and isinstance(s.orbit.altitude_m, float)
+    assert isinstance(s.booms[0].angle_deg, float)
+    assert isinstance(s.to_dict()["orbit"]["altitude_m"], float)
 
 
 def test_resolved_round_trips_through_json(tmp_path):
-    s = load_scenario(SCENARIOS / "case2b.toml")
+    sc = load_scenario(SCENARIOS / "case2b.toml")
+    s = sc.to_dict()
     back = json.loads(json.dumps(s))
     assert back == s
     # params.json content is itself a valid scenario that resolves to the same thing
     assert resolve_scenario(back, "params.json") == s
+    assert load_scenario(back) == sc
 
 
 def test_unknown_key_with_suggestion(tmp_path):
@@ -228,6 +258,7 @@ def test_zero_booms(tmp_path):
     [
         ("theta_deg", "[0.0, 0.0]"),
         ("theta_rate_deg_s", "[0, 0, 0, 0]"),
+        ("omega_deg_s", "[0.0, 0.0]"),
         ("q", "[0.0, 0.0, 0.0, 0.0]"),
         ("q_rate", "[0.0]"),
         ("tip_deflection_m", "[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]"),
@@ -237,12 +268,14 @@ def test_zero_booms(tmp_path):
 def test_list_of_wrong_length(tmp_path, key, value):
     msg = one_problem(tmp_path, f"[initial]\n{key} = {value}\n" + BOOMS)
     assert msg.startswith(f"initial.{key} = ")
-    assert ("list of 3 numbers" if "theta" in key else "list of 6 numbers") in msg
+    assert (
+        "list of 3 numbers" if key.startswith(("theta", "omega")) else "list of 6 numbers"
+    ) in msg
 
 
 def test_list_length_follows_boom_count(tmp_path):
     text = "[initial]\nq = [0.0, 0.1]\n[[booms]]\nangle_deg = 0.0\n"
-    assert load_scenario(write(tmp_path, text))["initial"]["q_rate"] == [0.0, 0.0]
+    assert load_scenario(write(tmp_path, text)).initial.q_rate == (0.0, 0.0)
 
 
 @pytest.mark.parametrize(
@@ -291,10 +324,38 @@ def test_conflicting_keys(tmp_path, text, words):
         ("[hub]\ninertia_kg_m2 = { xx = 1.0, yy = 1.0, zz = 10.0 }\n", "hub.inertia_kg_m2"),
         ('name = "a/b"\n', "name"),
         ('[initial]\nframe = "inertial"\ntheta_rate_deg_s = [0, 0, 1]\n', "initial.theta_rate"),
+        ('[initial]\nframe = "orbital"\nomega_deg_s = [0, 0.1, 0]\n', "initial.omega_deg_s"),
+        ("[initial]\nomega_deg_s = [0, 0.1, 0]\n", "initial.omega_deg_s"),  # orbital by default
     ],
 )
 def test_other_bad_values(tmp_path, text, key):
     assert one_problem(tmp_path, text + BOOMS).startswith(key)
+
+
+@pytest.mark.parametrize("theta1", [85.0, -85.0, 90.0, 120.0])
+def test_euler_form_refuses_a_start_at_the_singularity(tmp_path, theta1):
+    text = f'[run]\nattitude = "euler"\n[initial]\ntheta_deg = [{theta1}, 0.0, 0.0]\n' + BOOMS
+    msg = one_problem(tmp_path, text)
+    assert msg.startswith("initial.theta_deg = ") and "85°" in msg and "quaternion" in msg
+
+
+def test_euler_form_start_below_the_limit_and_quaternion_form_anywhere_are_accepted(tmp_path):
+    text = '[run]\nattitude = "euler"\n[initial]\ntheta_deg = [84.9, 0.0, 0.0]\n' + BOOMS
+    assert load_scenario(write(tmp_path, text)).initial.theta_deg == (84.9, 0.0, 0.0)
+    text = "[initial]\ntheta_deg = [90.0, 0.0, 0.0]\n" + BOOMS
+    assert load_scenario(write(tmp_path, text)).run.attitude == "quaternion"
+    # an override to the Euler form is checked against the file's angles
+    with pytest.raises(ScenarioError, match=r"initial\.theta_deg"):
+        load_scenario(write(tmp_path, text), ["run.attitude=euler"])
+
+
+def test_inertial_frame_takes_omega_deg_s(tmp_path):
+    text = '[initial]\nframe = "inertial"\nomega_deg_s = [0.5, -1, 2]\n' + BOOMS
+    sc = load_scenario(write(tmp_path, text))
+    assert sc.initial.omega_deg_s == (0.5, -1.0, 2.0)
+    assert sc.to_dict()["initial"]["omega_deg_s"] == [0.5, -1.0, 2.0]
+    msg = one_problem(tmp_path, text, ['initial.frame="orbital"'])
+    assert msg.startswith("initial.omega_deg_s = ") and "theta_rate_deg_s" in msg
 
 
 def test_toml_syntax_error(tmp_path):
@@ -359,21 +420,24 @@ def test_overrides(tmp_path):
             "hub.inertia_kg_m2.zz=13",
         ],
     )
-    assert s["orbit"]["altitude_m"] == 800e3
-    assert [b["tip_mass_kg"] for b in s["booms"]] == [1.5, 2.0, 1.5]
-    assert [b["damping_ratio"] for b in s["booms"]] == [0.05] * 3
-    assert s["initial"]["frame"] == "orbital" and s["initial"]["theta_deg"] == [0.0, 5.0, 0.0]
-    assert s["environment"]["radiation"] is False and s["name"] == "case1 variant"
-    assert s["hub"]["inertia_kg_m2"]["zz"] == 13.0
+    assert s.orbit.altitude_m == 800e3
+    assert [b.tip_mass_kg for b in s.booms] == [1.5, 2.0, 1.5]
+    assert [b.damping_ratio for b in s.booms] == [0.05] * 3
+    assert s.initial.frame == "orbital" and s.initial.theta_deg == (0.0, 5.0, 0.0)
+    assert s.environment.radiation is False and s.name == "case1 variant"
+    assert s.hub.inertia_kg_m2.zz == 13.0
 
 
 def test_override_replaces_the_alternative(tmp_path):
     s = load_scenario(SCENARIOS / "case1.toml", ["run.duration_s=600", "orbit.radius_m=7.2e6"])
-    assert s["run"]["duration_s"] == 600.0 and "orbits" not in s["run"]
-    assert s["orbit"]["radius_m"] == 7.2e6 and "altitude_m" not in s["orbit"]
+    assert s.run.duration_s == 600.0 and s.run.orbits is None and s.duration_s == 600.0
+    assert s.orbit.radius_m == 7.2e6 and s.orbit.altitude_m is None
+    d = s.to_dict()
+    assert "orbits" not in d["run"] and "altitude_m" not in d["orbit"]
     p = write(tmp_path, "[run]\nduration_s = 100.0\n" + BOOMS)
-    run = load_scenario(p, ["run.orbits=2"])["run"]
-    assert run["orbits"] == 2.0 and "duration_s" not in run
+    run = load_scenario(p, ["run.orbits=2"]).run
+    assert run.orbits == 2.0 and run.duration_s is None
+    assert "duration_s" not in load_scenario(p, ["run.orbits=2"]).to_dict()["run"]
 
 
 def test_bad_overrides(tmp_path):
