@@ -1,0 +1,231 @@
+"""docs/capture.md: the shipped capture study (studies/capture-case1.toml) and what its answer
+does with the integration tolerance and with the horizon.
+
+    python -m validation.capture_doc [--quick] [--workers N]      (make capture)
+
+1. The study as shipped: the capture probability with its 95 % Wilson interval, the capture map,
+   the final-tilt histogram, the Sun coverage.
+2. Tolerance: the first runs of the study again at a tolerance 100× tighter, the same samples
+   (run k's sample depends only on the seed and k): how many classifications change, and the
+   summary statistics side by side.
+3. Horizon: the first runs again over 100 orbits instead of 20.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as dt
+import json
+import shutil
+import sys
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+
+import lzeebe
+import lzeebe.study
+
+from .host import git_state, machine
+from .paths import DOCS, ROOT
+
+STUDY = ROOT / "studies" / "capture-case1.toml"
+RUNS = ROOT / "runs"
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One study run for the document: its label, its table and its summary."""
+
+    label: str
+    table: pd.DataFrame
+    summary: dict
+
+
+def study_mapping(path: Path, runs: int | None = None, **set_keys) -> dict:
+    """The shipped study as a mapping, with the base scenario's path made absolute, fewer runs
+    and extra [set] keys if asked."""
+    data = tomllib.loads(path.read_text(encoding="utf-8"))
+    data["scenario"] = str((path.parent / data["scenario"]).resolve())
+    if runs is not None:
+        data["runs"] = runs
+    data["set"] = {**data.get("set", {}), **set_keys}
+    return data
+
+
+def run_variant(label: str, study: dict, folder: Path, workers: int) -> Variant:
+    """Run a study (resuming a folder that holds the same study) and read its summary."""
+    resume = (folder / "study.json").exists()
+    try:
+        table = lzeebe.study.run(study, out=folder, workers=workers, resume=resume)
+    except lzeebe.study.StudyError:  # the folder holds another version of it: start over
+        shutil.rmtree(folder)
+        table = lzeebe.study.run(study, out=folder, workers=workers)
+    summary = json.loads((folder / "summary.json").read_text())
+    return Variant(label, table, summary)
+
+
+def paired(a: Variant, b: Variant, n: int) -> dict:
+    """The first n runs of two variants, run by run: classifications that differ, and each
+    one's statistics."""
+    ta = a.table[a.table["run"] < n].set_index("run")
+    tb = b.table[b.table["run"] < n].set_index("run")
+    both = ta.index.intersection(tb.index)
+    ta, tb = ta.loc[both], tb.loc[both]
+    ok = (ta["finished"] == 1) & (tb["finished"] == 1)
+    differ = int((ta.loc[ok, "captured"] != tb.loc[ok, "captured"]).sum())
+
+    def stats(t):
+        t = t[ok]
+        return {
+            "runs": int(len(t)),
+            "captured": int(t["captured"].sum()),
+            "fraction_in_cone": float(t["fraction_in_cone"].mean()),
+            "final_tilt_deg": float(t["final_tilt_deg"].mean()),
+            "sun_coverage": float(t["sun_coverage"].mean()),
+            "max_tip_deflection_m": float(t["max_tip_deflection_m"].max()),
+        }
+
+    return {"n": int(ok.sum()), "differ": differ, "a": stats(ta), "b": stats(tb)}
+
+
+def compute(quick: bool, workers: int) -> dict:
+    """Run the study and the two checks; the figures of the document."""
+    n_main = 60 if quick else None
+    n_sub = 20 if quick else 100
+    main = run_variant("as shipped", study_mapping(STUDY, n_main), RUNS / "capture-case1", workers)
+    base_set = tomllib.loads(STUDY.read_text())["set"]
+    rtol, atol = base_set["run.rtol"], base_set["run.atol"]
+    tight = run_variant(
+        f"rtol {rtol / 100:g}",
+        study_mapping(STUDY, n_sub, **{"run.rtol": rtol / 100, "run.atol": atol / 100}),
+        RUNS / "capture-case1-tight",
+        workers,
+    )
+    long = run_variant(
+        "100 orbits",
+        study_mapping(STUDY, n_sub, **{"run.orbits": 100}),
+        RUNS / "capture-case1-100orbits",
+        workers,
+    )
+    return {
+        "main": main,
+        "tolerance": paired(main, tight, n_sub),
+        "horizon": paired(main, long, n_sub),
+        "tight": tight,
+        "long": long,
+        "rtol": rtol,
+        "folder": RUNS / "capture-case1",
+    }
+
+
+def plot(f: dict, img: Path) -> dict:
+    """Copy the study's map and histogram next to the document."""
+    img.mkdir(parents=True, exist_ok=True)
+    names = {}
+    for name in ("capture_map.png", "final_tilt.png"):
+        target = img / f"capture_{name}" if not name.startswith("capture") else img / name
+        shutil.copy2(f["folder"] / name, target)
+        names[name] = target.name
+    return names
+
+
+def _stats_table(p: dict, a: str, b: str) -> list[str]:
+    rows = [f"| | {a} | {b} |", "|---|---|---|"]
+    labels = {
+        "runs": "runs compared",
+        "captured": "captured",
+        "fraction_in_cone": "mean fraction of the time within the cone",
+        "final_tilt_deg": "mean final tilt (deg)",
+        "sun_coverage": "mean Sun coverage",
+        "max_tip_deflection_m": "largest tip deflection (m)",
+    }
+    for key, label in labels.items():
+        va, vb = p["a"][key], p["b"][key]
+        fmt = (lambda v: f"{v}") if isinstance(va, int) else (lambda v: f"{v:.4g}")
+        rows.append(f"| {label} | {fmt(va)} | {fmt(vb)} |")
+    return rows
+
+
+def render(f: dict, images: dict, quick: bool) -> str:
+    """docs/capture.md."""
+    s = f["main"].summary
+    lo, hi = s["ci95"]
+    p = s["capture_probability"]
+    tol, hor = f["tolerance"], f["horizon"]
+    sh = json.loads((f["folder"] / "study.json").read_text())["study"]
+    when = dt.datetime.now(dt.UTC).strftime("%Y-%m-%d %H:%M UTC")
+    lines = [
+        "# Capture study: is the LZEEBE spacecraft, injected at random, captured?",
+        "",
+        f"Generated by `make capture` (`python -m validation.capture_doc"
+        f"{' --quick' if quick else ''}`) on {when}, {git_state()}; {machine()}.",
+        "",
+        "The report answers its question with three single runs and concludes that the",
+        'spacecraft "will tumble as desired, provided the injection conditions do not create',
+        'conditions favorable to capture". This study asks it of many injections:',
+        f"[`studies/capture-case1.toml`](../studies/capture-case1.toml), {s['runs']} runs of the",
+        "nominal spacecraft (Case 1's orbit and coatings) over 20 orbits, each injected with an",
+        "attitude uniform over all rotations, an inertial angular velocity of magnitude uniform",
+        "in 0–0.2 °/s about an axis uniform on the sphere, the orbit phase and the Sun's",
+        f"longitude uniform (seed {sh['seed']}). A run is *captured* when the axis of largest",
+        f"principal inertia stays within {s['cone_deg']:g}° of the orbit normal throughout the",
+        f"last {s['final_orbits']:g} orbits.",
+        "",
+        "## The answer",
+        "",
+        f"- **{s['captured']} of {s['completed']} runs captured: probability "
+        f"{p:.3f}, 95 % Wilson interval [{lo:.3f}, {hi:.3f}].**",
+        f"- failed runs: {s['failed']}; mean Sun coverage "
+        f"{f['main'].table['sun_coverage'].mean():.2f} of the 48 equal-area cells of the",
+        "  body-fixed sphere (1.0: the Sun has shone from every direction of the body).",
+        f"- {s['workers']} Dask workers, {s['wall_s']:.0f} s wall, "
+        f"{s['runs_per_core_hour']:,.0f} runs per core-hour.",
+        "",
+        f"![capture map]({'img/' + images['capture_map.png']})",
+        "",
+        f"![final tilt]({'img/' + images['final_tilt.png']})",
+        "",
+        "The final tilt of a tumbling spacecraft is spread like that of a random axis",
+        "(density ∝ sin tilt, dotted); a captured one piles up inside the cone.",
+        "",
+        "## Is the classification converged in the tolerance?",
+        "",
+        f"The first {tol['n']} runs again at a tolerance 100× tighter (rtol "
+        f"{f['rtol'] / 100:g} instead of {f['rtol']:g}), the same samples: "
+        f"**{tol['differ']} of {tol['n']} classifications change.** The tumbling is chaotic,",
+        "so the trajectories part after some orbits; the statistics should not:",
+        "",
+        *_stats_table(tol, f"rtol {f['rtol']:g}", f"rtol {f['rtol'] / 100:g}"),
+        "",
+        "## And in the horizon?",
+        "",
+        f"The first {hor['n']} runs again over 100 orbits: "
+        f"**{hor['differ']} of {hor['n']} classifications change.**",
+        "",
+        *_stats_table(hor, "20 orbits", "100 orbits"),
+        "",
+        "A run is classified by its last five orbits, so a longer horizon can only add captures",
+        "that happen later (damping slowly draining the tumbling energy) or lose ones that",
+        "escape again.",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--quick", action="store_true", help="60 runs, 20 in the checks")
+    ap.add_argument("--workers", type=int, default=None, help="Dask workers (default: CPUs)")
+    ap.add_argument("--out", type=Path, default=DOCS, help="folder of capture.md")
+    args = ap.parse_args(argv)
+    f = compute(args.quick, args.workers)
+    images = plot(f, args.out / "img")
+    (args.out / "capture.md").write_text(render(f, images, args.quick), encoding="utf-8")
+    print(f"wrote {args.out / 'capture.md'}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
