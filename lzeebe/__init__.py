@@ -16,8 +16,8 @@ The public API is the names below; every module under ``lzeebe.runtime`` and
 
 The stages, for those who want them one at a time: Scenario → :class:`Spacecraft` (resolved
 parameters and boom modes) → :class:`SunlitSchedule` (shadow intervals, ν(t), segment ends) →
-an integrator (:class:`Cvodes`, :class:`RK4Gill`) → :class:`Integration` (states) → the table,
-the summary and the files of :class:`Run`.
+an integrator (:class:`Cvodes`, :class:`Dop853`, :class:`RK4Gill`) → :class:`Integration`
+(states) → the table, the summary and the files of :class:`Run`.
 
 Layers (one way only):
   lzeebe.derivation  SymPy: energies -> Lagrange's equations -> CasADi functions in generated/
@@ -27,6 +27,7 @@ Layers (one way only):
 from lzeebe.manifest import Manifest, ManifestError
 from lzeebe.runtime.attitude import euler_from_dcm, quaternion_from_dcm
 from lzeebe.runtime.cvodes import Cvodes
+from lzeebe.runtime.dop853 import Dop853
 from lzeebe.runtime.initial import initial_state
 from lzeebe.runtime.integrators import Integration, Integrator, RK4Gill
 from lzeebe.runtime.layout import StateLayout
@@ -52,6 +53,7 @@ __version__ = "0.1.0"
 __all__ = [
     "BoomMode",
     "Cvodes",
+    "Dop853",
     "IncompleteRunError",
     "Integration",
     "Integrator",

@@ -20,6 +20,7 @@ import numpy as np
 
 from . import outputs, plots
 from .cvodes import Cvodes
+from .dop853 import Dop853
 from .initial import initial_state
 from .integrators import Integration, Integrator, RK4Gill
 from .loader import Model, load_model
@@ -41,6 +42,8 @@ def integrator_for(run: RunSection, quiet: bool = False) -> Integrator:
     """The integrator a scenario's [run] section asks for."""
     if run.integrator == "rk4-gill":
         return RK4Gill(rtol=run.rtol, atol=run.atol, step_s=run.rk4_step_s)
+    if run.integrator == "dop853":
+        return Dop853(rtol=run.rtol, atol=run.atol)
     return Cvodes(rtol=run.rtol, atol=run.atol, method=run.cvodes_method, quiet=quiet)
 
 
@@ -241,8 +244,8 @@ def simulate(
     keep: hold the whole table in memory (the default without ``out``); with ``out`` the
         default is False, so that a run of any length takes bounded memory.
     progress: show a progress bar in orbits on stderr (on a terminal).
-    integrator: an :class:`lzeebe.Cvodes` or :class:`lzeebe.RK4Gill` to use instead of the one
-        the scenario's [run] section names.
+    integrator: an :class:`lzeebe.Cvodes`, :class:`lzeebe.Dop853` or :class:`lzeebe.RK4Gill` to
+        use instead of the one the scenario's [run] section names.
     quiet: silence CVODES's own warnings (on by default; the CLI turns it off without --quiet).
 
     The run stops early, keeping every instant reached, on Ctrl-C, an integrator failure or the

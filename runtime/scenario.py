@@ -140,12 +140,14 @@ SCHEMA: tuple[Key, ...] = (
     Key("run.duration_s", "number", OPTIONAL, "s", "> 0", "duration, instead of orbits",
         one_of="duration"),
     Key("run.output_step_s", "number", 10.0, "s", "> 0", "spacing of the output instants"),
-    Key("run.rtol", "number", 1e-9, "", "> 0", "relative tolerance (cvodes)"),
-    Key("run.atol", "number", 1e-12, "", "> 0", "absolute tolerance (cvodes)"),
+    Key("run.rtol", "number", 1e-9, "", "> 0", "relative tolerance (cvodes, dop853, rk4-gill)"),
+    Key("run.atol", "number", 1e-12, "", "> 0", "absolute tolerance (cvodes, dop853, rk4-gill)"),
     Key("run.attitude", "choice", "quaternion", "", "", "attitude coordinates integrated",
         choices=("quaternion", "euler")),
-    Key("run.integrator", "choice", "cvodes", "", "", "integrator",
-        choices=("cvodes", "rk4-gill")),
+    Key("run.integrator", "choice", "cvodes", "", "",
+        "integrator: cvodes (CVODES through CasADi), dop853 (Dormand–Prince 8(5,3) in C over "
+        "the compiled model; needs a C compiler) or rk4-gill (the report's method)",
+        choices=("cvodes", "dop853", "rk4-gill")),
     Key("run.rk4_step_s", "number", 1.0, "s", "> 0", "base step of rk4-gill"),
     Key("run.cvodes_method", "choice", "adams", "", "",
         "CVODES multistep method (Newton iteration with the generated Jacobian either way); "

@@ -1,0 +1,292 @@
+"""Dormand–Prince 8(5,3) (DOP853) in C over the generated C function f, one call per segment.
+
+runtime/dop853.c holds the integrator (Hairer–Nørsett–Wanner, Solving ODEs I, II.10: the 8th-order
+pair, its 5th/3rd-order error estimator, the 7th-order dense output at the output instants). It
+is compiled with the system C compiler on first use into the cache (``$LZEEBE_CACHE``, in a
+folder named by the hash of the C source, under the loader's lock) and called through ctypes
+with the address of the model's compiled ``f`` and its work buffers, which
+:class:`~.cfunc.CFunction` binds (work sizes, ``casadi_int`` width, checkout of a memory slot).
+So a whole segment is one C call: no Python and no CasADi between the steps.
+
+Each segment [ta, tb] has a constant ν (the shadow switches are segment ends); the step size
+carries over from one segment to the next. The Euler form is checked against |θ1| → 90° at the
+output instants and every EULER_CHECK_S, in C, which stops there. A failure (step-size
+underflow, a non-finite state, max_steps) keeps every instant reached and says why.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import os
+import shutil
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .cfunc import compiled_function
+from .integrators import (
+    EULER_CHECK_S,
+    EULER_LIMIT_RAD,
+    Collector,
+    Integration,
+    euler_limit_message,
+    interrupted_message,
+)
+from .loader import ModelError, _cache_lock, _compile, cache_root
+
+__all__ = ["Dop853"]
+
+SOURCE = Path(__file__).with_name("dop853.c")
+
+# dop853.c's statuses
+OK, UNDERFLOW, NONFINITE, MAX_STEPS, LIMIT, F_FAILED, NO_MEMORY, BAD_INPUT = range(8)
+
+_USE_CVODES = 'use integrator = "cvodes" ([run] integrator, or lzeebe.Cvodes())'
+_LIBRARIES: dict[Path, ctypes.CDLL] = {}  # compiled dop853.so → loaded library
+
+
+def _library() -> ctypes.CDLL:
+    """dop853.c compiled (once per machine and source) and loaded (once per process)."""
+    try:
+        source = SOURCE.read_bytes()
+    except OSError:
+        raise ModelError(f"dop853: {SOURCE} is missing; {_USE_CVODES}") from None
+    folder = cache_root() / f"dop853-{hashlib.sha256(source).hexdigest()[:16]}"
+    target = folder / "dop853.so"
+    lib = _LIBRARIES.get(target)
+    if lib is not None:
+        return lib
+    if not target.exists():
+        with _cache_lock(folder):
+            if not target.exists() and not _compile(SOURCE, target):
+                have = shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc")
+                why = "it did not compile" if have else "there is no C compiler (cc/gcc)"
+                raise ModelError(f"dop853 needs {SOURCE.name} compiled, but {why}; {_USE_CVODES}")
+    lib = ctypes.CDLL(str(target))
+    fn = lib.dop853_segment
+    vp, i32, dbl = ctypes.c_void_p, ctypes.c_int, ctypes.c_double
+    fn.restype = i32
+    fn.argtypes = [
+        *(vp,) * 5,  # f, arg, res, iw, w
+        i32,  # mem
+        i32,  # n
+        vp,  # p
+        dbl,  # nu
+        dbl,  # ta
+        vp,  # x0
+        i32,  # n_out
+        vp,  # t_out
+        vp,  # x_out
+        dbl,  # rtol
+        dbl,  # atol
+        dbl,  # h0
+        dbl,  # hmax
+        dbl,  # beta
+        ctypes.c_longlong,  # max_steps
+        i32,  # check_index
+        dbl,  # check_limit
+        vp,  # counts
+        vp,  # reached
+    ]
+    _LIBRARIES[target] = lib
+    return lib
+
+
+class _Segments:
+    """The C integrator over one segment at a time, with the compiled f of ``model``: counts
+    steps and evaluations; keeps the step size from one segment to the next."""
+
+    def __init__(self, model, p: np.ndarray, integ: Dop853):  # noqa: D107
+        if model.backend != "compiled":
+            raise ModelError(
+                f"dop853 runs on the compiled model (the generated C); this model's backend is "
+                f"{model.backend!r}; {_USE_CVODES}"
+            )
+        self._fn = _library().dop853_segment
+        cf = compiled_function(model, "f")
+        if cf is None:
+            raise ModelError(
+                f"dop853: the compiled f of {model.folder} does not load; {_USE_CVODES}"
+            )
+        nx = model.nx
+        self.p = np.ascontiguousarray(p, dtype=float)
+        if cf.n_in != 4 or cf.size_in != [nx, 1, self.p.size, 1] or cf.shape_out != (nx,):
+            raise ModelError(
+                f"dop853: {cf.name} is not f(x[{nx}], t, p[{self.p.size}], ν) → ẋ[{nx}] "
+                f"(inputs {cf.size_in}, output {cf.shape_out}); {_USE_CVODES}"
+            )
+        if cf.sparsity_out[0][2] is not None:
+            raise ModelError(f"dop853: {cf.name} has a sparse output; {_USE_CVODES}")
+        # CFunction holds the library, the memory slot and the work buffers: the C uses its
+        # iw and w, and its own pointer arrays of CFunction's sizes (sz_arg, sz_res).
+        self._cf = cf
+        self._f = ctypes.cast(cf._fn, ctypes.c_void_p)
+        self._arg = (ctypes.c_void_p * len(cf._arg_ptrs))()
+        self._res = (ctypes.c_void_p * len(cf._res_ptrs))()
+        self._iw, self._w, self._mem = ctypes.addressof(cf._iw), ctypes.addressof(cf._w), cf.mem
+        self.nx = nx
+        self.rtol, self.atol, self.max_steps = integ.rtol, integ.atol, integ.max_steps
+        self.hmax = float(integ.max_step_s or 0.0)  # ≤ 0: the segment's length
+        self.beta = float(integ.beta)
+        self.h = float(integ.first_step_s or 0.0)  # ≤ 0: Hairer's initial step
+        self.counts = np.zeros(4, dtype=np.int64)  # accepted, rejected, evaluations, rows
+        self._reached = np.zeros(2)
+
+    @property
+    def steps(self) -> int:
+        return int(self.counts[0])
+
+    @property
+    def nfev(self) -> int:
+        return int(self.counts[2])
+
+    def __call__(self, ta, grid, x0, nu, check_index=-1, check_limit=0.0):
+        """(rows reached, states at grid[:rows], status, time reached) from (ta, x0)."""
+        grid = np.ascontiguousarray(grid, dtype=float)
+        x0 = np.ascontiguousarray(x0, dtype=float)
+        out = np.empty((grid.size, self.nx))
+        status = self._fn(
+            self._f,
+            self._arg,
+            self._res,
+            self._iw,
+            self._w,
+            self._mem,
+            self.nx,
+            self.p.ctypes.data,
+            float(nu),
+            float(ta),
+            x0.ctypes.data,
+            grid.size,
+            grid.ctypes.data,
+            out.ctypes.data,
+            self.rtol,
+            self.atol,
+            self.h,
+            self.hmax,
+            self.beta,
+            self.max_steps,
+            check_index,
+            check_limit,
+            self.counts.ctypes.data,
+            self._reached.ctypes.data,
+        )
+        self.h = float(self._reached[1])
+        rows = int(self.counts[3])
+        return rows, out[:rows], status, float(self._reached[0])
+
+
+@dataclass(frozen=True)
+class Dop853:
+    """Dormand–Prince 8(5,3) (Hairer's DOP853: 8th order, error from 5th- and 3rd-order
+    estimates, 7th-order dense output at the output instants) in C over the compiled f, one C
+    call per segment: several times faster than CVODES through CasADi at the same tolerance on
+    these non-stiff runs. Needs the compiled model and a C compiler (dop853.c is built once into
+    the cache); else ModelError, which says to use ``integrator = "cvodes"``.
+
+    ``rtol``, ``atol``: Hairer's error control, per component, against
+    ``atol + rtol·max(|y|, |y_new|)``; ``max_steps``: the most steps tried in one segment;
+    ``first_step_s``: the first step (None: Hairer's initial-step algorithm); later segments
+    start with the step the previous one ended with. ``max_step_s``: the longest step (None:
+    the segment): the dense output is of order 7 and its error is not controlled, so on long
+    smooth stretches (in shadow) the output instants between steps are less accurate than the
+    steps' ends; a cap near the output spacing makes them as accurate for a few percent more
+    steps. ``beta``: Hairer's stabilised step-size control (0: off, his default; ≤ 0.04).
+
+    >>> sc = lzeebe.load_scenario("case2b", ["run.orbits=0.1"])
+    >>> run = lzeebe.simulate(sc, integrator=lzeebe.Dop853(rtol=1e-10, atol=1e-13))
+    >>> run.summary["finished"], run.summary["integrator"]
+    (True, 'dop853')
+    >>> ref = lzeebe.simulate(sc, integrator=lzeebe.Cvodes(rtol=1e-12, atol=1e-15))
+    >>> bool(np.allclose(run.array, ref.array, rtol=1e-8, atol=1e-10))
+    True
+    """
+
+    rtol: float = 1e-9
+    atol: float = 1e-12
+    max_steps: int = 1_000_000
+    first_step_s: float | None = None
+    max_step_s: float | None = None
+    beta: float = 0.0
+    name: str = "dop853"
+
+    def __post_init__(self):
+        if not (self.rtol > 0 and self.atol > 0):
+            raise ValueError(f"Dop853: rtol and atol must be > 0, not {self.rtol}, {self.atol}")
+        if self.max_steps < 1:
+            raise ValueError(f"Dop853: max_steps must be ≥ 1, not {self.max_steps}")
+        for key in ("first_step_s", "max_step_s"):
+            value = getattr(self, key)
+            if value is not None and not value > 0:
+                raise ValueError(f"Dop853: {key} must be > 0, not {value}")
+        if not 0.0 <= self.beta <= 0.1:
+            raise ValueError(f"Dop853: beta must be in [0, 0.1], not {self.beta}")
+
+    def integrate(
+        self, model, p, x0, schedule, progress=None, sink=None, block_rows=1
+    ) -> Integration:
+        w0 = time.perf_counter()
+        core = _Segments(model, p, self)
+        th1 = model.layout.attitude.start  # θ1's index (Euler form)
+        euler = model.form == "euler"
+        check = (th1, EULER_LIMIT_RAD) if euler else (-1, 0.0)
+        rows = Collector(model.nx, sink, block_rows)
+        rows.add(schedule.t_out[0], np.asarray(x0, dtype=float), schedule.nu(0.0))
+        reason = None
+        xcur = np.asarray(x0, dtype=float)
+        try:
+            for seg in schedule.segments():
+                grid, is_output = seg.grid, seg.is_output
+                if euler:
+                    checks = np.arange(seg.ta, seg.tb, EULER_CHECK_S)[1:]
+                    merged = np.union1d(grid, checks)
+                    is_output = np.isin(merged, grid[is_output])
+                    grid = merged
+                n, xf, status, t_reached = core(seg.ta, grid, xcur, seg.nu, *check)
+                reason = self._keep(rows, grid[:n], is_output[:n], xf, seg.nu, euler, th1)
+                if reason is None and status != OK:
+                    reason = self._failure(status, t_reached, seg)
+                if reason:
+                    break
+                xcur = xf[-1]
+                if progress is not None:
+                    progress(seg.tb)
+        except KeyboardInterrupt:
+            reason = interrupted_message(rows.last[0])
+        return rows.result(reason, core.steps, core.nfev, time.perf_counter() - w0)
+
+    @staticmethod
+    def _keep(rows, grid, is_output, xf, nu, euler, th1) -> str | None:
+        """Keep the output instants of (grid, xf) up to the first bad one; the reason to stop
+        there, or None."""
+        bad = ~np.isfinite(xf).all(axis=1)
+        if euler:
+            bad |= np.abs(xf[:, th1]) > EULER_LIMIT_RAD
+        stop = int(np.argmax(bad)) if bad.any() else len(grid)
+        keep = np.flatnonzero(is_output[:stop])
+        rows.add_block(grid[keep], xf[keep], nu)
+        if stop == len(grid):
+            return None
+        if not np.all(np.isfinite(xf[stop])):
+            return f"the state became non-finite near t = {grid[stop]:.6g} s"
+        return euler_limit_message(xf[stop, th1], grid[stop])
+
+    def _failure(self, status: int, t: float, seg) -> str:
+        where = f"after t = {t:.6g} s (in the segment {seg.ta:.6g}–{seg.tb:.6g} s)"
+        if status == NONFINITE:
+            return f"the state became non-finite near t = {t:.6g} s (dop853)"
+        if status == UNDERFLOW:
+            return f"dop853: the step size underflowed {where}: the solution varies too fast"
+        if status == MAX_STEPS:
+            return (
+                f"dop853: max_steps = {self.max_steps} steps were not enough for one segment, "
+                f"stopped {where}; raise Dop853(max_steps=…)"
+            )
+        if status == F_FAILED:
+            return f"dop853: the generated f returned an error {where}"
+        if status == NO_MEMORY:
+            return f"dop853: out of memory {where}"
+        return f"dop853: status {status} {where}"
