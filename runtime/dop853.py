@@ -95,6 +95,17 @@ def _library() -> ctypes.CDLL:
     return lib
 
 
+def available(model) -> bool:
+    """Whether DOP853 can run on ``model``: it is compiled, and dop853.c compiles here."""
+    if model.backend != "compiled" or compiled_function(model, "f") is None:
+        return False
+    try:
+        _library()
+    except (ModelError, OSError):
+        return False
+    return True
+
+
 class _Segments:
     """The C integrator over one segment at a time, with the compiled f of ``model``: counts
     steps and evaluations; keeps the step size from one segment to the next."""

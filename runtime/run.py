@@ -21,6 +21,7 @@ import numpy as np
 from . import outputs, plots
 from .cvodes import Cvodes
 from .dop853 import Dop853
+from .dop853 import available as dop853_available
 from .initial import initial_state
 from .integrators import Integration, Integrator, RK4Gill
 from .loader import Model, load_model
@@ -38,12 +39,17 @@ class OutputError(Exception):
     """An output folder that cannot be created or written; the message names it."""
 
 
-def integrator_for(run: RunSection, quiet: bool = False) -> Integrator:
-    """The integrator a scenario's [run] section asks for."""
+def integrator_for(run: RunSection, quiet: bool = False, model: Model | None = None) -> Integrator:
+    """The integrator a scenario's [run] section asks for; "auto" is DOP853 where ``model`` is
+    compiled and dop853.c compiles (the fastest at equal accuracy: bench/simulate.py), else
+    CVODES."""
     if run.integrator == "rk4-gill":
         return RK4Gill(rtol=run.rtol, atol=run.atol, step_s=run.rk4_step_s)
-    if run.integrator == "dop853":
-        return Dop853(rtol=run.rtol, atol=run.atol)
+    dop853 = Dop853(rtol=run.rtol, atol=run.atol, max_step_s=run.max_step_s)
+    if run.integrator == "dop853" or (
+        run.integrator == "auto" and model is not None and dop853_available(model)
+    ):
+        return dop853
     return Cvodes(rtol=run.rtol, atol=run.atol, method=run.cvodes_method, quiet=quiet)
 
 
@@ -266,7 +272,7 @@ def simulate(
     euler = model if model.form == "euler" else load_model(n, "euler", keys=["dcm", "jac_f_x"])
     x0 = initial_state(craft, model, euler)
     schedule = SunlitSchedule.for_spacecraft(craft)
-    integ = integrator if integrator is not None else integrator_for(scenario.run, quiet)
+    integ = integrator if integrator is not None else integrator_for(scenario.run, quiet, model)
     pvec = craft.parameter_vector(model.parameters)
     params = {**scenario.to_dict(), "derived": craft.derived_json()}
     if out is not None:  # there from the start: a run killed mid-way still says what it was

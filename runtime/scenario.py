@@ -144,10 +144,14 @@ SCHEMA: tuple[Key, ...] = (
     Key("run.atol", "number", 1e-12, "", "> 0", "absolute tolerance (cvodes, dop853, rk4-gill)"),
     Key("run.attitude", "choice", "quaternion", "", "", "attitude coordinates integrated",
         choices=("quaternion", "euler")),
-    Key("run.integrator", "choice", "cvodes", "", "",
-        "integrator: cvodes (CVODES through CasADi), dop853 (Dormand–Prince 8(5,3) in C over "
-        "the compiled model; needs a C compiler) or rk4-gill (the report's method)",
-        choices=("cvodes", "dop853", "rk4-gill")),
+    Key("run.integrator", "choice", "auto", "", "",
+        "integrator: auto (dop853 where the model is compiled, else cvodes), cvodes (CVODES "
+        "through CasADi), dop853 (Dormand–Prince 8(5,3) in C over the compiled model; needs a "
+        "C compiler) or rk4-gill (the report's method)",
+        choices=("auto", "cvodes", "dop853", "rk4-gill")),
+    Key("run.max_step_s", "number", 10.0, "s", "> 0",
+        "longest step of dop853: its dense output, of order 7, is less accurate than the "
+        "steps themselves on long steps (10 s keeps Case 1's error below CVODES's)"),
     Key("run.rk4_step_s", "number", 1.0, "s", "> 0", "base step of rk4-gill"),
     Key("run.cvodes_method", "choice", "adams", "", "",
         "CVODES multistep method (Newton iteration with the generated Jacobian either way); "

@@ -161,7 +161,8 @@ class RunSection:
     rtol: float
     atol: float
     attitude: str  # "quaternion" or "euler"
-    integrator: str  # "cvodes" or "rk4-gill"
+    integrator: str  # "auto", "cvodes", "dop853" or "rk4-gill"
+    max_step_s: float
     rk4_step_s: float
     cvodes_method: str  # "adams" or "bdf"
 
