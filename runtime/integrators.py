@@ -94,6 +94,7 @@ class Collector:
 
     def result(self, finished_reason: str | None, steps: int, nfev: int, wall: float):
         """The Integration: every instant (no sink) or the last one (sink)."""
+        looped_sink_s = self.sink_wall_s  # the sink's share of ``wall`` (the flush below is not)
         if self.sink is not None:
             self.flush()
             t, x, nu = (
@@ -111,7 +112,7 @@ class Collector:
             finished_reason,
             steps,
             nfev,
-            wall - self.sink_wall_s,
+            wall - looped_sink_s,
             self.rows,
             self.sink_wall_s,
         )

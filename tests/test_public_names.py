@@ -18,6 +18,7 @@ PACKAGES = {
     "validation": "validation",
 }
 USERS = ("bench", "validation")  # scripts that must use the public API only
+PUBLIC_MODULES = ("lzeebe", "lzeebe.study")
 
 
 def _sources(folder: str):
@@ -68,9 +69,9 @@ def test_bench_and_validation_use_only_the_public_api():
                 where = f"{src.relative_to(ROOT)}:{line}"
                 if level or not module.startswith("lzeebe"):
                     continue
-                if module != "lzeebe":
+                if module not in PUBLIC_MODULES:
                     offenders.append(f"{where}: imports {module} (use `lzeebe.<name>`)")
-                elif name is not None and name not in public:
+                elif module == "lzeebe" and name is not None and name not in public:
                     offenders.append(f"{where}: {name} is not in lzeebe.__all__")
     assert offenders == []
 

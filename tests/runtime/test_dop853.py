@@ -331,7 +331,12 @@ def test_compiles_once_into_the_cache(tmp_path, monkeypatch):
 def test_the_scenario_asks_for_it():
     sc = lzeebe.load_scenario("case2b", ["run.orbits=0.05", 'run.integrator="dop853"'])
     integ = integrator_for(sc.run)
-    assert integ == lzeebe.Dop853(rtol=sc.run.rtol, atol=sc.run.atol)
+    assert integ == lzeebe.Dop853(rtol=sc.run.rtol, atol=sc.run.atol, max_step_s=sc.run.max_step_s)
+    auto = lzeebe.load_scenario("case2b", ['run.integrator="auto"'])
+    model = lzeebe.load_model(3, "quaternion")
+    assert integrator_for(auto.run, model=model) == integ  # auto: DOP853 on a compiled model
+    serialized = lzeebe.load_model(3, "quaternion", backend="serialized")
+    assert isinstance(integrator_for(auto.run, model=serialized), lzeebe.Cvodes)
     out = lzeebe.simulate(sc)
     assert out.summary["finished"] and out.summary["integrator"] == "dop853"
     assert out.summary["steps"] > 0 and out.summary["rhs_evaluations"] > 12 * out.summary["steps"]

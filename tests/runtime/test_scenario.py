@@ -117,7 +117,7 @@ def test_defaults_filled(tmp_path):
     assert "tip_deflection_m" not in s["initial"]
     assert s["run"] == dict(
         orbits=20.0, output_step_s=10.0, rtol=1e-9, atol=1e-12, attitude="quaternion",
-        integrator="cvodes", rk4_step_s=1.0, cvodes_method="adams",
+        integrator="auto", max_step_s=10.0, rk4_step_s=1.0, cvodes_method="adams",
     )  # fmt: skip
     assert set(s) == {"name", "orbit", "hub", "booms", "environment", "initial", "run"}
 

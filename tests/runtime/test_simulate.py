@@ -480,7 +480,7 @@ def _interrupted_case1(tmp_path, monkeypatch, exc):
     wrapper = _FailingIntegrators(cvodes.ca.integrator, exc, on_call=3)
     monkeypatch.setattr(cvodes.ca, "integrator", wrapper)
     try:
-        run = run_case(tmp_path, "case1", ["run.orbits=1.5"])
+        run = run_case(tmp_path, "case1", ["run.orbits=1.5", 'run.integrator="cvodes"'])
     except KeyboardInterrupt:  # would otherwise end the whole pytest session
         pytest.fail("KeyboardInterrupt escaped simulate()")
     # it stopped at the failing call (a failure is retried once, instant by instant)
@@ -810,7 +810,7 @@ def test_four_booms_give_columns_that_follow_the_count(tmp_path, no_plots):
 
 @pytest.mark.parametrize("case", ["case2a", "case2b"])
 def test_rk4_gill_agrees_with_cvodes(tmp_path, no_plots, case):
-    common = ["run.orbits=0.05", "run.rk4_step_s=1"]
+    common = ["run.orbits=0.05", "run.rk4_step_s=1", 'run.integrator="cvodes"']
     cv = run_case(tmp_path, case, common, "cvodes")
     rk = run_case(tmp_path, case, [*common, 'run.integrator="rk4-gill"'], "rk4")
     assert rk.summary["integrator"] == "rk4-gill" and cv.summary["integrator"] == "cvodes"
