@@ -128,10 +128,19 @@ class _Plotter:
         fig.subplots_adjust(left=0.1, right=0.85, bottom=0.09, top=0.92, hspace=0.12)
         axes = fig.subplots(nrows, 1, sharex=True, squeeze=False)[:, 0]
         fig.suptitle(f"{self.name}: {title}")
+        from matplotlib.ticker import MaxNLocator
+
         for k, ax in enumerate(axes):
-            for m, (a, b) in enumerate(self.shadows):
-                label = "shadow" if (k == 0 and m == 0) else None
-                ax.axvspan(a, b, label=label, **_SHADOW_STYLE)
+            if self.shadows:  # one collection per panel, however many shadow arcs
+                ax.broken_barh(
+                    [(a, b - a) for a, b in self.shadows],
+                    (0, 1),
+                    transform=ax.get_xaxis_transform(),
+                    label="shadow" if k == 0 else None,
+                    **_SHADOW_STYLE,
+                )
+            ax.yaxis.set_major_locator(MaxNLocator(5))  # ticks are most of a figure's cost
+            ax.xaxis.set_major_locator(MaxNLocator(6, integer=True))
             ax.grid(True, alpha=0.4)
             if self.xlim is not None:
                 ax.set_xlim(*self.xlim)
