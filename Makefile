@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 CASE   ?= 1
 
-.PHONY: install test test-fast lint format derive check-generated audit docs simulate bench validate clean
+.PHONY: install test test-fast lint format derive check-generated audit docs simulate bench validate capture clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -49,9 +49,13 @@ bench: $(STAMP)
 	$(PY) bench/derive.py
 	$(PY) bench/functions.py
 	$(PY) bench/simulate.py
+	$(PY) bench/long_runs.py
 
 validate: $(STAMP)
 	$(PY) validation/validate.py
+
+capture: $(STAMP)
+	$(PY) -m validation.capture_doc
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache

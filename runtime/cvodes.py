@@ -15,10 +15,10 @@ import casadi as ca
 import numpy as np
 
 from .integrators import (
-    EULER_CHECK_S,
     EULER_LIMIT_RAD,
     Collector,
     Integration,
+    checked_grid,
     euler_limit_message,
     interrupted_message,
 )
@@ -142,12 +142,7 @@ class Cvodes:
 
         try:
             for seg in schedule.segments():
-                grid, is_output = seg.grid, seg.is_output
-                if euler:
-                    checks = np.arange(seg.ta, seg.tb, EULER_CHECK_S)[1:]
-                    merged = np.union1d(grid, checks)
-                    is_output = np.isin(merged, grid[is_output])
-                    grid = merged
+                grid, is_output = checked_grid(seg, euler)
                 try:
                     xf = cv(seg.ta, grid, xcur, seg.nu)
                 except RuntimeError as exc:

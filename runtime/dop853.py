@@ -28,10 +28,10 @@ import numpy as np
 
 from .cfunc import compiled_function
 from .integrators import (
-    EULER_CHECK_S,
     EULER_LIMIT_RAD,
     Collector,
     Integration,
+    checked_grid,
     euler_limit_message,
     interrupted_message,
 )
@@ -250,12 +250,7 @@ class Dop853:
         xcur = np.asarray(x0, dtype=float)
         try:
             for seg in schedule.segments():
-                grid, is_output = seg.grid, seg.is_output
-                if euler:
-                    checks = np.arange(seg.ta, seg.tb, EULER_CHECK_S)[1:]
-                    merged = np.union1d(grid, checks)
-                    is_output = np.isin(merged, grid[is_output])
-                    grid = merged
+                grid, is_output = checked_grid(seg, euler)
                 n, xf, status, t_reached = core(seg.ta, grid, xcur, seg.nu, *check)
                 reason = self._keep(rows, grid[:n], is_output[:n], xf, seg.nu, euler, th1)
                 if reason is None and status != OK:

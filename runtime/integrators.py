@@ -155,6 +155,16 @@ class Integrator(Protocol):
         ``sink`` in blocks of at least ``block_rows`` (or is kept, without a sink)."""
 
 
+def checked_grid(seg, euler: bool) -> tuple[np.ndarray, np.ndarray]:
+    """A segment's grid and output flags, with an instant every EULER_CHECK_S added (not
+    output) for the Euler form, where |θ1| is checked against its limit."""
+    grid, is_output = seg.grid, seg.is_output
+    if not euler:
+        return grid, is_output
+    merged = np.union1d(grid, np.arange(seg.ta, seg.tb, EULER_CHECK_S)[1:])
+    return merged, np.isin(merged, grid[is_output])
+
+
 def euler_limit_message(theta1: float, t: float) -> str:
     return (
         f"|θ1| reached {math.degrees(abs(theta1)):.1f}° at t = {t:.6g} s: the Euler form is "

@@ -180,8 +180,10 @@ _TREE = _tree()
 _TABLES = {k.path.rsplit(".", 1)[0] for k in SCHEMA if "." in k.path} - {"booms"}
 
 
-class ScenarioError(Exception):
-    """Every problem found in one scenario file, with the file's path."""
+class InputError(Exception):
+    """Every problem found in one input file (a scenario, a study), with the file's path."""
+
+    what = "input"
 
     def __init__(self, path, problems):
         self.path = str(path)
@@ -190,8 +192,14 @@ class ScenarioError(Exception):
 
     def __str__(self):
         n = len(self.problems)
-        head = f"scenario {self.path}: {n} problem{'s' if n != 1 else ''}:"
+        head = f"{self.what} {self.path}: {n} problem{'s' if n != 1 else ''}:"
         return "\n".join([head, *(f"  - {p}" for p in self.problems)])
+
+
+class ScenarioError(InputError):
+    """Every problem found in one scenario file, with the file's path."""
+
+    what = "scenario"
 
 
 def _show(v) -> str:

@@ -166,7 +166,7 @@ def run_study(
     columns = ["run", *study.columns(), *RESULT_COLUMNS]
     results = ResultsFile(out / "results.csv", columns, resume)
     done = results.done() if resume else set()
-    todo = [k for k in range(study.runs) if k not in done]
+    todo = [k for k in study.indices if k not in done]
     load_model(study.base.n_booms, study.base.run.attitude)  # compile once, before the workers
     keep_dir = str(out / "runs") if keep_runs else None
     own = client is None
@@ -233,4 +233,6 @@ def _bar(study: Study, done: int, progress: bool):
         return None
     from tqdm import tqdm
 
-    return tqdm(total=study.runs, initial=done, unit="run", desc=study.name, file=sys.stderr)
+    return tqdm(
+        total=len(study.indices), initial=done, unit="run", desc=study.name, file=sys.stderr
+    )

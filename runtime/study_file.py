@@ -21,6 +21,7 @@ from pathlib import Path
 
 from .sampling import DISTRIBUTIONS, Distribution, draw
 from .scenario import (
+    InputError,
     ScenarioError,
     load_scenario,
     satisfies,
@@ -32,7 +33,7 @@ from .sections import Scenario
 
 __all__ = ["MAP_QUANTITIES", "Study", "StudyError", "load_study"]
 
-_TOP = {"name", "scenario", "runs", "seed", "set", "vary", "capture", "report", "engine"}
+_TOP = {"name", "scenario", "runs", "seed", "only", "set", "vary", "capture", "report", "engine"}
 _CAPTURE = {"cone_deg", "final_orbits"}
 _REPORT = {"map"}
 _ENGINE = {"batch_size"}
@@ -40,18 +41,10 @@ _ENGINE = {"batch_size"}
 MAP_QUANTITIES = ("omega_magnitude_deg_s", "initial_tilt_deg")
 
 
-class StudyError(Exception):
+class StudyError(InputError):
     """Every problem found in one study file, with the file's path."""
 
-    def __init__(self, path, problems):
-        self.path = str(path)
-        self.problems = list(problems)
-        super().__init__(str(self))
-
-    def __str__(self):
-        n = len(self.problems)
-        head = f"study {self.path}: {n} problem{'s' if n != 1 else ''}:"
-        return "\n".join([head, *(f"  - {p}" for p in self.problems)])
+    what = "study"
 
 
 @dataclass(frozen=True)
@@ -72,6 +65,12 @@ class Study:
     map: tuple[str, str]
     batch_size: int | None  # runs per task; None: chosen from the run's length
     text: str  # the study as canonical JSON (what --resume compares)
+    only: tuple[int, ...] | None = None  # run just these of the runs (same samples)
+
+    @property
+    def indices(self) -> list[int]:
+        """The runs this study runs: all of 0 … runs − 1, or those of ``only``."""
+        return list(range(self.runs)) if self.only is None else sorted(set(self.only))
 
     @property
     def digest(self) -> str:
@@ -250,6 +249,21 @@ def load_study(source) -> Study:
         lambda v: v >= 0 and v == int(v),
         "a whole number ≥ 0",
     )
+    only = data.get("only")
+    if only is not None:
+        whole = (
+            isinstance(only, list)
+            and only
+            and all(
+                isinstance(k, int) and not isinstance(k, bool) and 0 <= k < (runs or 0)
+                for k in only
+            )
+        )
+        if not whole:
+            problems.append(
+                f"only = {only!r}: expected a non-empty list of run indices in [0, runs)"
+            )
+            only = None
     capture = data.get("capture", {})
     report = data.get("report", {})
     engine = data.get("engine", {})
@@ -376,6 +390,7 @@ def load_study(source) -> Study:
         "seed": int(seed),
         "vary": [[d.key, d.kind, list(d.args), d.size] for d in vary],
         "capture": [cone, final],
+        "only": None if only is None else sorted(set(only)),
     }
     return Study(
         name=name,
@@ -391,4 +406,5 @@ def load_study(source) -> Study:
         map=(quantities[0], quantities[1]),
         batch_size=None if batch is None else int(batch),
         text=json.dumps(canonical, sort_keys=True),
+        only=None if only is None else tuple(sorted(set(only))),
     )

@@ -31,10 +31,10 @@ def summary(study, table, *, workers: int, wall_s: float, compute_s: float, **ex
     core_hours = workers * wall_s / 3600.0
     return {
         "name": study.name,
-        "runs": study.runs,
+        "runs": len(study.indices),
         "completed": n,
         "failed": int(len(table) - n),
-        "missing": int(study.runs - len(table)),
+        "missing": int(len(study.indices) - len(table)),
         "captured": captured,
         "capture_probability": captured / n if n else None,
         "ci95": [low, high],

@@ -43,13 +43,15 @@ class Variant:
     summary: dict
 
 
-def study_mapping(path: Path, runs: int | None = None, **set_keys) -> dict:
-    """The shipped study as a mapping, with the base scenario's path made absolute, fewer runs
-    and extra [set] keys if asked."""
+def study_mapping(path: Path, runs: int | None = None, only=None, **set_keys) -> dict:
+    """The shipped study as a mapping, with the base scenario's path made absolute, fewer runs,
+    only some of them (the same samples) and extra [set] keys if asked."""
     data = tomllib.loads(path.read_text(encoding="utf-8"))
     data["scenario"] = str((path.parent / data["scenario"]).resolve())
     if runs is not None:
         data["runs"] = runs
+    if only is not None:
+        data["only"] = [int(k) for k in only]
     data["set"] = {**data.get("set", {}), **set_keys}
     return data
 
@@ -66,11 +68,11 @@ def run_variant(label: str, study: dict, folder: Path, workers: int) -> Variant:
     return Variant(label, table, summary)
 
 
-def paired(a: Variant, b: Variant, n: int) -> dict:
-    """The first n runs of two variants, run by run: classifications that differ, and each
-    one's statistics."""
-    ta = a.table[a.table["run"] < n].set_index("run")
-    tb = b.table[b.table["run"] < n].set_index("run")
+def paired(a: Variant, b: Variant) -> dict:
+    """The runs two variants share, run by run: classifications that differ, and each one's
+    statistics."""
+    ta = a.table.set_index("run")
+    tb = b.table.set_index("run")
     both = ta.index.intersection(tb.index)
     ta, tb = ta.loc[both], tb.loc[both]
     ok = (ta["finished"] == 1) & (tb["finished"] == 1)
@@ -95,24 +97,28 @@ def compute(quick: bool, workers: int) -> dict:
     n_main = 60 if quick else None
     n_sub = 20 if quick else 100
     main = run_variant("as shipped", study_mapping(STUDY, n_main), RUNS / "capture-case1", workers)
+    t = main.table
+    interesting = t[(t["captured"] == 1) | (t["fraction_in_cone"] > 0.3)]["run"]
+    subset = sorted(set(range(n_sub)) | set(int(k) for k in interesting))
     base_set = tomllib.loads(STUDY.read_text())["set"]
     rtol, atol = base_set["run.rtol"], base_set["run.atol"]
     tight = run_variant(
         f"rtol {rtol / 100:g}",
-        study_mapping(STUDY, n_sub, **{"run.rtol": rtol / 100, "run.atol": atol / 100}),
+        study_mapping(STUDY, n_main, subset, **{"run.rtol": rtol / 100, "run.atol": atol / 100}),
         RUNS / "capture-case1-tight",
         workers,
     )
     long = run_variant(
         "100 orbits",
-        study_mapping(STUDY, n_sub, **{"run.orbits": 100}),
+        study_mapping(STUDY, n_main, subset, **{"run.orbits": 100}),
         RUNS / "capture-case1-100orbits",
         workers,
     )
     return {
         "main": main,
-        "tolerance": paired(main, tight, n_sub),
-        "horizon": paired(main, long, n_sub),
+        "tolerance": paired(main, tight),
+        "horizon": paired(main, long),
+        "subset": (n_sub, len(subset) - n_sub),
         "tight": tight,
         "long": long,
         "rtol": rtol,
@@ -192,7 +198,9 @@ def render(f: dict, images: dict, quick: bool) -> str:
         "",
         "## Is the classification converged in the tolerance?",
         "",
-        f"The first {tol['n']} runs again at a tolerance 100× tighter (rtol "
+        f"The first {f['subset'][0]} runs and the {f['subset'][1]} others that were captured "
+        "or spent more than 30 % of the time within the cone, again at a tolerance 100× "
+        f"tighter ({tol['n']} runs; rtol "
         f"{f['rtol'] / 100:g} instead of {f['rtol']:g}), the same samples: "
         f"**{tol['differ']} of {tol['n']} classifications change.** The tumbling is chaotic,",
         "so the trajectories part after some orbits; the statistics should not:",
@@ -201,7 +209,7 @@ def render(f: dict, images: dict, quick: bool) -> str:
         "",
         "## And in the horizon?",
         "",
-        f"The first {hor['n']} runs again over 100 orbits: "
+        f"The same {hor['n']} runs again over 100 orbits: "
         f"**{hor['differ']} of {hor['n']} classifications change.**",
         "",
         *_stats_table(hor, "20 orbits", "100 orbits"),

@@ -339,3 +339,12 @@ def test_ctrl_c_keeps_every_finished_run(tmp_path):
     assert res.returncode == 0, res.stderr
     final = pd.read_csv(results)
     assert sorted(final["run"]) == list(range(60))
+
+
+def test_only_runs_those_runs_with_their_own_samples(one_worker_results, tmp_path):
+    one, _ = one_worker_results
+    table = lzeebe.study.run({**small_study(), "only": [5, 1]}, out=tmp_path, workers=1)
+    assert list(table["run"]) == [1, 5]
+    pd.testing.assert_frame_equal(without_wall(table), without_wall(one[one["run"].isin([1, 5])]))
+    with pytest.raises(lzeebe.study.StudyError, match="only = \\[8\\]"):
+        lzeebe.study.load_study({**small_study(), "only": [8]})
