@@ -484,3 +484,23 @@ done:
     free(mem_block);
     return status;
 }
+
+/* ------------------------------------------------------------------------------------------
+ * A generated function evaluated at many points (rows), in C: the trajectory table's
+ * direction cosines, tip deflections and Jacobi integral without a CasADi call per point.
+ * Input j of row r is in_base[j] + r·in_stride[j] (stride 0: the same for every row);
+ * output k of row r goes to out_base[k] + r·out_stride[k] (NULL: not wanted). Returns 0, or
+ * 1 + the row at which f failed.
+ * ------------------------------------------------------------------------------------------ */
+long long lzeebe_map_rows(casadi_fn f, const double **arg, double **res, void *iw, double *w,
+                          int mem, int n_in, const double **in_base, const long long *in_stride,
+                          int n_out, double **out_base, const long long *out_stride,
+                          long long n_rows)
+{
+    for (long long r = 0; r < n_rows; ++r) {
+        for (int j = 0; j < n_in; ++j) arg[j] = in_base[j] + r * in_stride[j];
+        for (int k = 0; k < n_out; ++k) res[k] = out_base[k] ? out_base[k] + r * out_stride[k] : 0;
+        if (f(arg, res, iw, w, mem)) return r + 1;
+    }
+    return 0;
+}

@@ -37,7 +37,7 @@ from .integrators import (
 )
 from .loader import ModelError, _cache_lock, _compile, cache_root
 
-__all__ = ["Dop853"]
+__all__ = ["Dop853", "RowMap"]
 
 SOURCE = Path(__file__).with_name("dop853.c")
 
@@ -91,8 +91,83 @@ def _library() -> ctypes.CDLL:
         vp,  # counts
         vp,  # reached
     ]
+    rows = lib.lzeebe_map_rows
+    rows.restype = ctypes.c_longlong
+    rows.argtypes = [
+        *(vp,) * 5,  # f, arg, res, iw, w
+        i32,  # mem
+        i32,  # n_in
+        vp,  # in_base
+        vp,  # in_stride
+        i32,  # n_out
+        vp,  # out_base
+        vp,  # out_stride
+        ctypes.c_longlong,  # n_rows
+    ]
     _LIBRARIES[target] = lib
     return lib
+
+
+class RowMap:
+    """A generated function evaluated at many points in one C loop (no CasADi call a point):
+    ``RowMap(model, key)(row_inputs..., fixed=...)``. Inputs given as (rows, size) arrays vary
+    by row, others (vectors, scalars) are the same for every row; returns every output whose
+    index is in ``outputs`` as a (rows, nnz) array, its nonzeros column-major as CasADi orders
+    them. Needs the compiled model; dense outputs only."""
+
+    def __init__(self, model, key: str):
+        cf = compiled_function(model, key)
+        if cf is None:
+            raise ModelError(f"{key}: not compiled; use the CasADi function")
+        self.cf = cf
+        self._fn = _library().lzeebe_map_rows
+        self._f = ctypes.cast(cf._fn, ctypes.c_void_p)
+        self._arg = (ctypes.c_void_p * len(cf._arg_ptrs))()
+        self._res = (ctypes.c_void_p * len(cf._res_ptrs))()
+        self._iw, self._w = ctypes.addressof(cf._iw), ctypes.addressof(cf._w)
+        if any(pat is not None for _, _, pat in cf.sparsity_out):
+            raise ModelError(f"{key}: a sparse output; use the CasADi function")
+        self.size_out = [nrow * ncol for nrow, ncol, _ in cf.sparsity_out]
+
+    def __call__(self, *inputs, rows: int, outputs=(0,)) -> list[np.ndarray]:
+        cf = self.cf
+        keep, bases, strides = [], [], []
+        for value, size in zip(inputs, cf.size_in, strict=True):
+            a = np.ascontiguousarray(value, dtype=float)
+            keep.append(a)
+            by_row = a.ndim == 2 and a.shape == (rows, size)
+            if not by_row and a.size != size:
+                raise ValueError(f"{cf.name}: an input of {size} per row was given {a.shape}")
+            bases.append(a.ctypes.data)
+            strides.append(size if by_row else 0)
+        outs = [
+            np.empty((rows, self.size_out[k])) if k in outputs else None for k in range(cf.n_out)
+        ]
+        n_in, n_out = cf.n_in, cf.n_out
+        in_base = (ctypes.c_void_p * n_in)(*bases)
+        in_stride = (ctypes.c_longlong * n_in)(*strides)
+        out_base = (ctypes.c_void_p * n_out)(
+            *[o.ctypes.data if o is not None else None for o in outs]
+        )
+        out_stride = (ctypes.c_longlong * n_out)(*self.size_out)
+        failed = self._fn(
+            self._f,
+            self._arg,
+            self._res,
+            self._iw,
+            self._w,
+            cf.mem,
+            n_in,
+            in_base,
+            in_stride,
+            n_out,
+            out_base,
+            out_stride,
+            rows,
+        )
+        if failed:
+            raise RuntimeError(f"{cf.name} failed at row {failed - 1}")
+        return [outs[k] for k in outputs]
 
 
 def available(model) -> bool:

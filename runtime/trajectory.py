@@ -65,15 +65,34 @@ def _euler_angles(model: Model, x: np.ndarray) -> np.ndarray:
     return euler_from_dcm(dcm(model, x))
 
 
+def _row_map(model: Model, key: str):
+    """The compiled function ``key`` looped over rows in C (runtime/dop853.c), or None when the
+    model is not compiled (then CasADi's map does it)."""
+    cache = model.__dict__.setdefault("_row_maps", {})
+    if key not in cache:
+        from .dop853 import RowMap, available
+
+        cache[key] = RowMap(model, key) if available(model) else None
+    return cache[key]
+
+
 def dcm(model: Model, x: np.ndarray) -> np.ndarray:
     """[ℓ] at each row of x: (rows, 3, 3), body components of abc in its columns."""
     rows = len(x)
+    fast = _row_map(model, "dcm")
+    if fast is not None:
+        (flat,) = fast(x, rows=rows)  # column-major nonzeros of each 3 × 3
+        return flat.reshape(rows, 3, 3).transpose(0, 2, 1)
     return np.array(model.mapped("dcm", rows)(x.T)).T.reshape(rows, 3, 3).transpose(0, 2, 1)
 
 
 def _tip_deflections(model: Model, x: np.ndarray, pvec: np.ndarray) -> np.ndarray:
     """(rows, 2n): v1, w1, v2, w2, … from the generated ``tips``."""
     rows, n = len(x), model.n_booms
+    fast = _row_map(model, "tips")
+    if fast is not None:
+        (defl,) = fast(x, pvec, rows=rows, outputs=(1,))  # v1, w1, v2, w2, … column-major
+        return defl
     _, defl = model.mapped("tips", rows)(x.T, pvec)
     # map() lays the 2 × n blocks side by side: column r·n + i is boom i at instant r.
     return np.array(defl).reshape(2, rows, n).transpose(1, 2, 0).reshape(rows, 2 * n)
@@ -125,7 +144,11 @@ class TrajectoryBlocks:
         if craft.scenario.environment.shadow == "cylindrical":
             dark = np.asarray(ephemeris.in_shadow(craft.geometry, t), dtype=float)
             table[:, sl["shadow"]] = dark
-        jac = model.mapped("jacobi", rows)(x.T, np.asarray(t, dtype=float), self.pvec)
+        fast = _row_map(model, "jacobi")
+        if fast is not None:
+            (jac,) = fast(x, np.asarray(t, dtype=float)[:, None], self.pvec, rows=rows)
+        else:
+            jac = model.mapped("jacobi", rows)(x.T, np.asarray(t, dtype=float), self.pvec)
         table[:, sl["jacobi"]] = np.array(jac).ravel()
         return table
 
