@@ -349,3 +349,24 @@ def test_the_scenario_asks_for_it():
 def test_bad_settings_are_refused(kw):
     with pytest.raises(ValueError):
         lzeebe.Dop853(**kw)
+
+
+@pytest.mark.parametrize("form", ["quaternion", "euler"])
+def test_row_map_gives_casadis_map_bit_for_bit(form):
+    from lzeebe.runtime.dop853 import RowMap
+
+    model = lzeebe.load_model(3, form)
+    rng = np.random.default_rng(4)
+    rows = 257
+    x = rng.normal(size=(rows, model.nx))
+    t = rng.uniform(0, 1e5, rows)
+    p = lzeebe.Spacecraft.from_scenario(lzeebe.load_scenario("case1")).parameter_vector(
+        model.parameters
+    )
+    (dcm,) = RowMap(model, "dcm")(x, rows=rows)
+    np.testing.assert_array_equal(dcm, np.array(model["dcm"].map(rows)(x.T)).T.reshape(rows, 9))
+    (defl,) = RowMap(model, "tips")(x, p, rows=rows, outputs=(1,))
+    ref = np.array(model["tips"].map(rows)(x.T, p)[1]).reshape(2, rows, 3)
+    np.testing.assert_array_equal(defl, ref.transpose(1, 2, 0).reshape(rows, 6))
+    (h,) = RowMap(model, "jacobi")(x, t[:, None], p, rows=rows)
+    np.testing.assert_array_equal(h.ravel(), np.array(model["jacobi"].map(rows)(x.T, t, p)).ravel())
