@@ -50,6 +50,8 @@ bench: $(STAMP)
 	$(PY) bench/functions.py
 	$(PY) bench/simulate.py
 	$(PY) bench/long_runs.py
+	$(PY) bench/dop853.py
+	$(PY) bench/study.py
 
 validate: $(STAMP)
 	$(PY) validation/validate.py

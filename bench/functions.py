@@ -1,6 +1,6 @@
 """Time one evaluation of f and ∂f/∂x of the 3-boom model three ways, side by side.
 
-    .venv/bin/python bench/functions.py [--repeat 7] [--forms quaternion euler]
+    .venv/bin/python bench/functions.py [--repeat 7] [--forms quaternion euler] [--quick]
 
 (a) compiled C: the generated C source, compiled here with ``cc -O2``; a small C harness calls
     the function N times in a loop timed with clock_gettime (also a ctypes loop, raw and minus
@@ -28,15 +28,10 @@ import numpy as np
 import sympy as sp
 from _common import machine_line, median_time, timed
 
-# Every use of lzeebe in this benchmark (all public names): the generated/ folder and its
-# manifest, load_model, and the derivation (derive, frames) for the SymPy lambdify route.
-from lzeebe.derivation import frames
-from lzeebe.derivation.derive import derive
-from lzeebe.derivation.model import ModelDescription
-from lzeebe.manifest import GENERATED_DIR
-from lzeebe.runtime.model import ModelError, load_model, read_manifest
+# lzeebe's public names only: load_model (the generated model, its folder and manifest) and
+# lzeebe.derive (the equations, for the SymPy lambdify route).
+import lzeebe
 
-FOLDER = GENERATED_DIR / "booms3"
 TARGET_F_US = 5.0
 SYMPY_BUILD_LIMIT_S = 120
 
@@ -107,16 +102,17 @@ def bench_state(form: str) -> np.ndarray:
 
 
 class CompiledC:
-    def __init__(self, tmp: Path):
+    def __init__(self, tmp: Path, manifest: lzeebe.Manifest):
         cc = shutil.which("cc") or shutil.which("gcc")
         harness = tmp / "harness.c"
         harness.write_text(HARNESS)
         so = tmp / "bench_core.so"
-        src = FOLDER / read_manifest(FOLDER)["c_sources"]["core"]
+        src = manifest.folder / manifest.c_sources["core"]
         subprocess.run(
             [cc, "-O2", "-shared", "-fPIC", str(src), str(harness), "-o", str(so), "-lm"],
             check=True,
         )
+        self.manifest = manifest
         self.lib = ctypes.CDLL(str(so))
         self.lib.bench_loop_ns.restype = ctypes.c_double
         self.lib.bench_loop_ns.argtypes = [ctypes.c_void_p] * 5 + [ctypes.c_long]
@@ -149,6 +145,24 @@ class CompiledC:
 # (c) SymPy lambdify ---------------------------------------------------------------------------
 
 
+# The quaternion form's kinematics, as derivation/frames.py writes them for generated/ (the
+# derivation that lzeebe.derive returns has the Euler form's [ℓ] and θ̇ only); the agreement check
+# below compares the result with the generated quaternion f and ∂f/∂x.
+def quaternion_dcm(e) -> sp.Matrix:
+    """[ℓ] = ((e0² − ē·ē)·1 + 2 ē ēᵀ − 2 e0 [ẽ]) / (e0² + ē·ē)."""
+    e0, e1, e2, e3 = e
+    ev = sp.Matrix([e1, e2, e3])
+    skew = sp.Matrix([[0, -e3, e2], [e3, 0, -e1], [-e2, e1, 0]])
+    n2 = e0**2 + e1**2 + e2**2 + e3**2
+    return ((e0**2 - (ev.T * ev)[0]) * sp.eye(3) + 2 * ev * ev.T - 2 * e0 * skew) / n2
+
+
+def quaternion_rates(e, omega_r) -> sp.Matrix:
+    """ė0 = −½ ē·ω_r, ē' = ½ (e0 ω_r + ē × ω_r), ω_r in body components."""
+    ev, w = sp.Matrix(e[1:]), sp.Matrix(omega_r)
+    return sp.Matrix([-(ev.T * w)[0] / 2, *((e[0] * w + ev.cross(w)) / 2)])
+
+
 class Timeout(Exception):
     pass
 
@@ -162,13 +176,13 @@ def sympy_functions(d, form: str):
     s = d.symbols
     m = len(s.q) + 3
     att = s.theta if form == "euler" else s.quat
-    ell = d["ell_euler"] if form == "euler" else frames.quaternion_dcm(s.quat)
+    ell = d["ell_euler"] if form == "euler" else quaternion_dcm(s.quat)
     rep = dict(zip(s.dcm, ell, strict=True))
     rep.update(zip(s.sun, d["sun_body"].xreplace(rep), strict=True))
     if form == "euler":
         big_x = d["X"].xreplace(rep)
     else:
-        rates = frames.quaternion_rates(s.quat, sp.Matrix(s.omega) - s.glob("Omega") * ell[:, 2])
+        rates = quaternion_rates(s.quat, sp.Matrix(s.omega) - s.glob("Omega") * ell[:, 2])
         big_x = sp.Matrix.vstack(d["Q_star"], d["N_star"], sp.Matrix(s.p), rates).xreplace(rep)
     a_dyn = d["A_dyn"].xreplace(rep)
     xs = list(s.p) + list(s.omega) + list(s.q) + list(att)
@@ -216,13 +230,20 @@ def sympy_functions(d, form: str):
 # ------------------------------------------------------------------------------------------------
 
 
-def load_serialized(form: str):
+def load_model(form: str, **kwargs) -> lzeebe.Model:
+    """``lzeebe.load_model(3, form, ...)``; if it refuses generated/ as stale (derivation/ edited
+    since), say so and load it as it is: ``staleness_check=False`` still checks the boom count,
+    the CasADi version and every file hash."""
     try:
-        return load_model(3, form, backend="serialized", keys=["f", "jac_f_x"]).functions
-    except ModelError as exc:
+        return lzeebe.load_model(3, form, **kwargs)
+    except lzeebe.ModelError as exc:
         print(f"note: load_model refused ({exc}); timing generated/ as it is.")
-        entries = read_manifest(FOLDER)["forms"][form]["functions"]
-        return {k: ca.Function.load(str(FOLDER / entries[k]["file"])) for k in ("f", "jac_f_x")}
+        return lzeebe.load_model(3, form, staleness_check=False, **kwargs)
+
+
+def load_serialized(form: str) -> dict:
+    """f and ∂f/∂x of `form` as CasADi's serialized SX functions (the VM)."""
+    return load_model(form, backend="serialized", keys=["f", "jac_f_x"]).functions
 
 
 def rel_diff(a, b) -> float:
@@ -230,7 +251,7 @@ def rel_diff(a, b) -> float:
 
 
 def bench_form(form, cbin, d, repeat, ncols):
-    names = [p["name"] for p in read_manifest(FOLDER)["parameters"]]
+    names = list(cbin.manifest.parameter_names)
     x, t, p, nu = bench_state(form), 1234.5, parameter_values(names), 1.0
     vm = load_serialized(form)
     print(f"\n=== {form} form, 3 booms (nx = {len(x)}), t = {t} s, ν = {nu} ===")
@@ -308,11 +329,17 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=7)
     ap.add_argument("--map", type=int, default=1000, help="columns N of f.map(N)")
     ap.add_argument("--forms", nargs="+", default=["quaternion", "euler"])
+    ap.add_argument(
+        "--quick", action="store_true", help="the quaternion form only, 3 repeats (about 1 min)"
+    )
     args = ap.parse_args(argv)
+    if args.quick:
+        args.repeat, args.forms = 3, ["quaternion"]
     print(machine_line(f"repeats {args.repeat} (medians)"))
-    d = derive(ModelDescription(3))
+    d = lzeebe.derive(3)
+    manifest = load_model("quaternion", keys=[]).manifest
     with tempfile.TemporaryDirectory() as tmp:
-        cbin = CompiledC(Path(tmp))
+        cbin = CompiledC(Path(tmp), manifest)
         for form in args.forms:
             bench_form(form, cbin, d, args.repeat, args.map)
 

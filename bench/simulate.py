@@ -4,13 +4,13 @@
 
 Routes, side by side in one process, on the same scenarios, segments and output grid:
 
-(a) this runtime: ``integrate_cvodes`` (CVODES on the generated, compiled f and ∂f/∂x), in its
+(a) this runtime: ``lzeebe.Cvodes`` (CVODES on the generated, compiled f and ∂f/∂x), in its
     default quaternion form (also the Euler form, and BDF in the full sweep);
 (b) what a user would otherwise do: SymPy ``lambdify`` (NumPy, cse=True) of the derived [A_dyn],
     {Q*; N*} and θ̇ = [Θ]⁻¹(ω − Ωℓ_c) in Euler angles, ẋ = numpy.linalg.solve, integrated by
     ``scipy.integrate.solve_ivp(method="DOP853")`` segment by segment between the shadow
     switches (accepted steps are counted by a subclass of DOP853 that only adds a counter);
-(c) the runtime's RK4-Gill (``integrate_rk4gill``, step doubling; fixed steps as well).
+(c) the runtime's RK4-Gill (``lzeebe.RK4Gill``, step doubling; fixed steps as well).
 
 Accuracy: the largest error over the output instants of p, ω, q and [ℓ] against a reference run
 (CVODES at rtol 1e-13), each group divided by the reference's largest magnitude in that group.
@@ -21,7 +21,7 @@ log-log on its (error, time) front. Also the full 20-orbit case1 at rtol 1e-9 ag
 target. Benchmarks print figures; they are never tests.
 
 This script is the command line; the benchmark itself is the package bench/sim/ (see its
-__init__ for the modules), and every use of lzeebe is in bench/sim/lzeebe_api.py.
+__init__ for the modules). It uses lzeebe's public names only (``import lzeebe``).
 """
 
 from __future__ import annotations
@@ -30,12 +30,11 @@ import argparse
 import time
 
 from _common import load_average, machine_line
-from sim.cases import make_case
+from sim.cases import load_models, make_case
 from sim.compare import compare, comparison_case
 from sim.config import Sweep, sweep
 from sim.full_run import case1_full
 from sim.lambdify_route import build_lambdify
-from sim.lzeebe_api import load_models
 from sim.rhs_check import check_rhs
 
 
@@ -54,7 +53,7 @@ def build_routes():
     print(f"generated model: {quat.folder.name}, backend {quat.backend}")
     lam_rhs, t_derive, t_lambdify = build_lambdify(euler)
     print(
-        f"lambdify route, one-off build: derive(ModelDescription(3)) {t_derive:.1f} s, "
+        f"lambdify route, one-off build: lzeebe.derive(3) {t_derive:.1f} s, "
         f"substitution + lambdify(cse=True) {t_lambdify:.1f} s"
     )
     return quat, euler, lam_rhs
@@ -69,7 +68,7 @@ def main(argv=None):
     # The two right-hand sides must be the same equations (generated/ may be stale).
     probe = make_case("case2b", quat, euler)
     check_rhs(lam_rhs, euler, probe)
-    period = probe.res.orbital_period_s
+    period = probe.period
     for name in sw.cases:
         compare(comparison_case(name, quat, euler, period), quat, euler, lam_rhs, sw)
     case1_full(quat, euler, 5)

@@ -9,6 +9,7 @@ state after it.
 
 from __future__ import annotations
 
+import bisect
 import math
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -56,6 +57,8 @@ class _ShadowSearch:
         self.horizon = t_end + period  # past t_end: a run ending in shadow sees no clipped exit
         self.window = SEARCH_WINDOW_ORBITS * period
         self.found: list[tuple[float, float]] = []
+        self.enter: list[float] = []  # the found intervals' starts and ends, for bisection
+        self.leave: list[float] = []
         self.until = 0.0  # searched over [0, until]
 
     def extend_to(self, t: float) -> None:
@@ -71,12 +74,22 @@ class _ShadowSearch:
                 self.found[-1] = (self.found[-1][0], new[0][1])  # one interval across the edge
                 new = new[1:]
             self.found.extend(new)
+            self.enter = [a for a, _ in self.found]
+            self.leave = [b for _, b in self.found]
             self.until = end
 
     def until_time(self, t: float) -> list[tuple[float, float]]:
         """The intervals that start at or before ``t`` (complete)."""
         self.extend_to(t)
-        return [iv for iv in self.found if iv[0] <= t]
+        return self.found[: bisect.bisect_right(self.enter, t)]
+
+    def dark(self, t: float) -> bool:
+        """Whether the instant t is inside [enter, exit) of an interval: a bisection, so a call
+        costs the same however long the run (RK4-Gill asks at every stage)."""
+        if t > self.until - self.period:
+            self.extend_to(t)
+        k = bisect.bisect_right(self.enter, t) - 1
+        return k >= 0 and t < self.leave[k]
 
 
 @dataclass(frozen=True, eq=False)
@@ -149,6 +162,8 @@ class SunlitSchedule:
 
     def in_shadow(self, t) -> np.ndarray | bool:
         """True inside a shadow interval [enter, exit); bool or bool array."""
+        if self._search is not None and np.ndim(t) == 0:
+            return self._search.dark(float(t))
         t = np.asarray(t, dtype=float)
         ivs = self.intervals_until(float(np.max(t))) if t.size else []
         if not ivs:
@@ -165,6 +180,8 @@ class SunlitSchedule:
         radiation off, else 1."""
         if not self.radiation:
             return 0.0 if np.ndim(t) == 0 else np.zeros(np.shape(t))
+        if np.ndim(t) == 0:
+            return 0.0 if self.in_shadow(t) else 1.0
         lit = 1.0 - np.asarray(self.in_shadow(t), dtype=float)
         return float(lit) if lit.ndim == 0 else lit
 

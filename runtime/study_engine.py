@@ -38,10 +38,17 @@ TASK_SECONDS = 4.0  # aim for tasks of about this long
 
 
 def estimated_run_s(study: Study) -> float:
-    """A rough cost of one run (seconds), for choosing the batch size: about 20 ms an orbit for
-    three booms at rtol 1e-9, plus the run's set-up."""
+    """A rough cost of one run (seconds), for choosing the batch size: about 6 ms an orbit for
+    three booms (DOP853 and the classification), plus the run's set-up."""
     orbits = study.base.duration_s / study.base.orbit.period_s
-    return 0.05 + 0.02 * orbits * study.base.n_booms / 3.0
+    return 0.02 + 0.006 * orbits * study.base.n_booms / 3.0
+
+
+def _warm(n_booms: int, form: str) -> bool:
+    """On a worker: import lzeebe and load the model (compiled already), before the clock."""
+    load_model(n_booms, form)
+    load_model(n_booms, "euler", keys=["dcm", "jac_f_x"])
+    return True
 
 
 def batches(todo: list[int], size: int) -> list[list[int]]:
@@ -176,6 +183,7 @@ def run_study(
         client, cluster, n_workers = _client(workers, scheduler)
     else:
         n_workers = max(1, len(client.scheduler_info().get("workers", {})))
+    client.run(_warm, study.base.n_booms, study.base.run.attitude)  # every worker, once
     cluster_start = time.perf_counter() - cluster_start
     size = batch_size(study, len(todo), n_workers)
     bar = _bar(study, len(done), progress)

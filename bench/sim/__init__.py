@@ -1,8 +1,9 @@
 """The integration benchmark behind ``bench/simulate.py``, one concern per module.
 
-- ``lzeebe_api``: every use of lzeebe (imports, the two monkeypatches, the private names);
+Every module uses lzeebe's public names only (``import lzeebe``).
+
 - ``config``: the sweeps (quick / full) and the targets;
-- ``cases``: one comparison case (scenario, horizon, segments, output grid, initial states);
+- ``cases``: the generated models; one comparison case (scenario, spacecraft, schedule, x0);
 - ``point``: the record of one timed run;
 - ``runtime_drivers``: this runtime's integrators, CVODES and RK4-Gill, timed;
 - ``lambdify_route``: SymPy ``lambdify`` + SciPy ``solve_ivp(DOP853)``, built and timed;

@@ -6,7 +6,8 @@ import math
 
 import numpy as np
 
-from . import lzeebe_api as lz
+import lzeebe
+
 from .point import Point
 
 GROUPS = ("p", "ω", "q", "ℓ")
@@ -27,7 +28,7 @@ def common(x: np.ndarray, model) -> dict:
 
 def abs_theta1(c: dict) -> np.ndarray:
     """|θ1| [rad] at each output instant of the common coordinates `c`."""
-    return np.abs(lz.euler_from_dcm(c["ℓ"].reshape(-1, 3, 3))[:, 0])
+    return np.abs(lzeebe.euler_from_dcm(c["ℓ"].reshape(-1, 3, 3))[:, 0])
 
 
 def errors(a: dict, ref: dict) -> tuple[dict, int]:

@@ -87,7 +87,7 @@ def compare(case: Case, quat, euler, lam_rhs, sw: Sweep) -> None:
     pts = sweep_points(case, quat, euler, lam_rhs, sw)
     all_points = pts["runtime"] + pts["other"] + pts["rk4"] + pts["lambdify"]
     models = {"quaternion": quat, "euler": euler}
-    set_errors(all_points, models, ref.common, case.t_out, case.res.orbital_period_s)
+    set_errors(all_points, models, ref.common, case.t_out, case.period)
     report.print_table_note(ref.uncertainty)
     report.print_table(all_points)
     euler_pts = [p for p in pts["other"] if p.form == "euler"]

@@ -10,7 +10,8 @@ import sympy as sp
 from _common import repeat_timed
 from scipy.integrate import DOP853, solve_ivp
 
-from . import lzeebe_api as lz
+import lzeebe
+
 from .cases import Case
 from .point import Point
 
@@ -72,7 +73,7 @@ def build_lambdify(euler):
     """(rhs, derive s, substitution + lambdify s): the Euler-angle equations from the
     derivation, lambdified as a user would."""
     t0 = time.perf_counter()
-    d = lz.derive_3_booms()
+    d = lzeebe.derive(3)  # imports SymPy and the derivation: counted in the derive time
     t1 = time.perf_counter()
     states, a_dyn, x_dyn = euler_equations(d)
     check_order(states, d.symbols, euler)
@@ -86,11 +87,11 @@ def on_output_grid(grid: list, t_out: np.ndarray) -> np.ndarray:
 
 
 def dop853_run(case: Case, rhs, pvec, rtol, atol):
-    """(states at the output instants, nfev, accepted steps): solve_ivp segment by segment,
-    ν constant on each."""
+    """(states at the output instants, nfev, accepted steps): solve_ivp segment by segment
+    between the schedule's segment ends, ν constant on each (the schedule's ν mid-segment)."""
     xs, xcur, nfev = [case.x0["euler"]], case.x0["euler"], 0
     for ta, tb in zip(case.bounds[:-1], case.bounds[1:], strict=True):
-        nu = lz.shadow_nu(case.res, case.intervals, 0.5 * (ta + tb))
+        nu = case.schedule.nu(0.5 * (ta + tb))
         grid = [tt for tt in case.t_out if ta < tt < tb] + [tb]
         sol = solve_ivp(
             rhs,
@@ -112,7 +113,7 @@ def dop853_run(case: Case, rhs, pvec, rtol, atol):
 
 def lambdify_point(case: Case, rhs, euler, rtol, atol, repeat=3) -> Point:
     """The lambdify + DOP853 route at (rtol, atol), timed."""
-    pvec = case.res.vector(euler.parameters)
+    pvec = case.parameters(euler)
 
     def run():
         CountedDOP853.accepted = 0

@@ -9,7 +9,7 @@ from .point import Point
 
 def print_case_header(case) -> None:
     """=== name: horizon, output instants, segments ==="""
-    period = case.res.orbital_period_s
+    period = case.period
     print(
         f"\n=== {case.name}: {case.t_end:.0f} s = {case.t_end / period:.2f} orbits, "
         f"{len(case.t_out)} output instants, {case.n_segments} segments ==="

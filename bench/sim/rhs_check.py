@@ -24,7 +24,7 @@ def rhs_agreement(lam_rhs, euler, pvec, xs) -> float:
 
 def check_rhs(lam_rhs, euler, case) -> None:
     """Print the agreement (generated/ may be stale) and the µs of one ẋ evaluation each way."""
-    pvec = case.res.vector(euler.parameters)
+    pvec = case.parameters(euler)
     xs = generic_euler_state()
     diff = rhs_agreement(lam_rhs, euler, pvec, xs)
     print(f"agreement of the lambdified ẋ with generated euler f at a generic state: {diff:.1e}")
