@@ -219,39 +219,21 @@ def _read(source) -> tuple[dict, Path | None, Path]:
         raise StudyError(path, [f"cannot read the file: {e}"]) from None
 
 
-def load_study(source) -> Study:
-    """Read and validate a study file (or a mapping with its tables); StudyError lists every
-    problem found, each naming the file and the key. Nothing is run.
-
-    >>> study = lzeebe.study.load_study({"scenario": "case1", "runs": 10, "vary": {
-    ...     "initial.theta_deg": {"rotation": "uniform"}}})
-    >>> study.runs, study.columns()
-    (10, ['initial.theta_deg[1]', 'initial.theta_deg[2]', 'initial.theta_deg[3]'])
-    """
-    data, path, folder = _read(source)
-    where = path if path is not None else "<mapping>"
-    problems: list[str] = []
-    _unknown(data, _TOP, "", problems)
-    name = data.get("name", path.stem if path is not None else "study")
+def _counts(data: dict, problems: list) -> tuple:
+    """name, runs, seed and only, checked."""
+    name = data.get("name")
     if not isinstance(name, str) or not name.strip() or any(c in name for c in "/\\"):
         problems.append(f"name = {name!r}: expected a non-empty string without '/' or '\\'")
+    whole = "a whole number"
     runs = _number(
-        data.get("runs"),
-        "runs",
-        problems,
-        lambda v: v >= 1 and v == int(v),
-        "a whole number of runs ≥ 1",
+        data.get("runs"), "runs", problems, lambda v: v >= 1 and v == int(v), f"{whole} of runs ≥ 1"
     )
     seed = _number(
-        data.get("seed", 0),
-        "seed",
-        problems,
-        lambda v: v >= 0 and v == int(v),
-        "a whole number ≥ 0",
+        data.get("seed", 0), "seed", problems, lambda v: v >= 0 and v == int(v), f"{whole} ≥ 0"
     )
     only = data.get("only")
     if only is not None:
-        whole = (
+        ok = (
             isinstance(only, list)
             and only
             and all(
@@ -259,24 +241,29 @@ def load_study(source) -> Study:
                 for k in only
             )
         )
-        if not whole:
+        if not ok:
             problems.append(
                 f"only = {only!r}: expected a non-empty list of run indices in [0, runs)"
             )
             only = None
-    capture = data.get("capture", {})
-    report = data.get("report", {})
-    engine = data.get("engine", {})
-    for label, table, allowed in (
-        ("capture", capture, _CAPTURE),
-        ("report", report, _REPORT),
-        ("engine", engine, _ENGINE),
-    ):
+    return name, runs, seed, only
+
+
+def _tables(data: dict, problems: list) -> tuple[dict, dict, dict]:
+    """[capture], [report], [engine] as dicts, their unknown keys reported."""
+    tables = []
+    for label, allowed in (("capture", _CAPTURE), ("report", _REPORT), ("engine", _ENGINE)):
+        table = data.get(label, {})
         if not isinstance(table, dict):
             problems.append(f"{label}: expected a table [{label}]")
-        else:
-            _unknown(table, allowed, f"{label}.", problems)
-    capture = capture if isinstance(capture, dict) else {}
+            table = {}
+        _unknown(table, allowed, f"{label}.", problems)
+        tables.append(table)
+    return tuple(tables)
+
+
+def _criterion(capture: dict, engine: dict, problems: list) -> tuple:
+    """cone_deg, final_orbits and batch_size, checked."""
     cone = _number(
         capture.get("cone_deg", 20.0),
         "capture.cone_deg",
@@ -291,7 +278,6 @@ def load_study(source) -> Study:
         lambda v: v > 0,
         "a number of orbits > 0",
     )
-    engine = engine if isinstance(engine, dict) else {}
     batch = engine.get("batch_size")
     if batch is not None:
         batch = _number(
@@ -301,88 +287,128 @@ def load_study(source) -> Study:
             lambda v: v >= 1 and v == int(v),
             "a whole number ≥ 1",
         )
-    # the base scenario, with [set]
-    base, scenario_file = None, None
+    return cone, final, batch
+
+
+def _scenario_file(data: dict, folder: Path, problems: list) -> Path | None:
+    """The base scenario's file: relative to the study file, or a shipped scenario's name."""
     if "scenario" not in data:
         problems.append(
             "scenario: missing; give the base scenario's file (relative to the "
             'study file) or a shipped scenario\'s name, e.g. scenario = "case1"'
         )
-    elif not isinstance(data["scenario"], str):
+        return None
+    if not isinstance(data["scenario"], str):
         problems.append(f"scenario = {data['scenario']!r}: expected a file name")
-    else:
-        given = Path(data["scenario"])
-        scenario_file = given if given.is_absolute() else folder / given
-        if not scenario_file.exists():
-            scenario_file = scenario_path(data["scenario"])
-        if not scenario_file.exists():
-            problems.append(f"scenario = {data['scenario']!r}: no such file ({scenario_file})")
-            scenario_file = None
+        return None
+    given = Path(data["scenario"])
+    found = given if given.is_absolute() else folder / given
+    if not found.exists():
+        found = scenario_path(data["scenario"])
+    if not found.exists():
+        problems.append(f"scenario = {data['scenario']!r}: no such file ({found})")
+        return None
+    return found
+
+
+def _base(data: dict, scenario_file: Path | None, problems: list):
+    """(the base scenario with [set] applied, or None; the [set] strings)."""
     set_table = data.get("set", {})
     if not isinstance(set_table, dict):
         problems.append("set: expected a table [set] of dotted scenario keys")
         set_table = {}
-    set_items = []
+    items = []
     for key, value in set_table.items():
         if schema_key(key) is None:
             problems.append(f'set."{key}": {unknown_key_message(key)}')
         else:
-            set_items.append(f"{key}={json.dumps(value)}")
-    if scenario_file is not None:
-        try:
-            base = load_scenario(scenario_file, set_items)
-        except ScenarioError as exc:
-            problems += [f"[set] on {scenario_file}: {p}" for p in exc.problems]
-    vary_table = data.get("vary", {})
-    if not isinstance(vary_table, dict):
+            items.append(f"{key}={json.dumps(value)}")
+    if scenario_file is None:
+        return None, items
+    try:
+        return load_scenario(scenario_file, items), items
+    except ScenarioError as exc:
+        problems += [f"[set] on {scenario_file}: {p}" for p in exc.problems]
+        return None, items
+
+
+def _vary(data: dict, base: Scenario | None, problems: list) -> list[Distribution]:
+    """The distributions of [vary], checked against the keys' bounds."""
+    table = data.get("vary", {})
+    if not isinstance(table, dict):
         problems.append("vary: expected a table [vary] of dotted scenario keys")
-        vary_table = {}
-    vary = []
-    if base is not None:
-        for key, spec in vary_table.items():
-            d = _distribution(key, spec, base, f'vary."{key}"', problems)
-            if d is not None:
-                vary.append(d)
-        if base.run.attitude == "euler" and any(d.kind == "rotation" for d in vary):
-            problems.append(
-                'vary."initial.theta_deg": a uniform rotation needs '
-                'run.attitude = "quaternion" (the Euler form stops near θ1 = ±90°)'
-            )
-    report = report if isinstance(report, dict) else {}
+        return []
+    if base is None:
+        return []
+    vary = [
+        d
+        for key, spec in table.items()
+        if (d := _distribution(key, spec, base, f'vary."{key}"', problems)) is not None
+    ]
+    if base.run.attitude == "euler" and any(d.kind == "rotation" for d in vary):
+        problems.append(
+            'vary."initial.theta_deg": a uniform rotation needs '
+            'run.attitude = "quaternion" (the Euler form stops near θ1 = ±90°)'
+        )
+    return vary
+
+
+def _map(report: dict, vary: list[Distribution], problems: list) -> tuple[str, str]:
+    """The capture map's two quantities: varied keys (or components) or MAP_QUANTITIES."""
     varied = [d.key for d in vary]
-    default_map = (varied + list(MAP_QUANTITIES))[:2] if len(varied) < 2 else varied[:2]
-    quantities = report.get("map", default_map if vary else list(MAP_QUANTITIES))
+    default = (varied + list(MAP_QUANTITIES))[:2]
+    quantities = report.get("map", default)
     if not (
         isinstance(quantities, list)
         and len(quantities) == 2
         and all(isinstance(q, str) for q in quantities)
     ):
         problems.append(f"report.map = {quantities!r}: expected two quantity names")
-        quantities = list(MAP_QUANTITIES)
-    else:
-        columns = set(MAP_QUANTITIES)
-        for d in vary:
-            columns.add(d.key)
-        for q in quantities:
-            base_key = q.split("[")[0] if q.endswith("]") else q
-            if q not in columns and base_key not in columns:
-                problems.append(
-                    f"report.map: {q!r} is neither a varied key nor one of "
-                    f"{', '.join(MAP_QUANTITIES)}"
-                )
-    if not problems and base is not None:
-        # a sample that makes the scenario invalid is the study file's mistake: try the first
-        try:
-            load_scenario(
-                base.to_dict(),
-                [f"{k}={json.dumps(v)}" for k, v in draw(vary, int(seed), 0).items()],
+        return MAP_QUANTITIES
+    known = set(MAP_QUANTITIES) | set(varied)
+    for q in quantities:
+        if q not in known and q.split("[")[0] not in known:
+            problems.append(
+                f"report.map: {q!r} is neither a varied key nor one of {', '.join(MAP_QUANTITIES)}"
             )
-        except ScenarioError as exc:
-            problems += [
-                f"vary: run 0's sample makes the scenario invalid: {p}" for p in exc.problems
-            ]
+    return quantities[0], quantities[1]
+
+
+def _first_sample(base: Scenario, vary, seed: int, problems: list) -> None:
+    """A sample that makes the scenario invalid is the study file's mistake: try run 0's."""
+    try:
+        load_scenario(
+            base.to_dict(), [f"{k}={json.dumps(v)}" for k, v in draw(vary, seed, 0).items()]
+        )
+    except ScenarioError as exc:
+        problems += [f"vary: run 0's sample makes the scenario invalid: {p}" for p in exc.problems]
+
+
+def load_study(source) -> Study:
+    """Read and validate a study file (or a mapping with its tables); StudyError lists every
+    problem found, each naming the file and the key. Nothing is run.
+
+    >>> study = lzeebe.study.load_study({"scenario": "case1", "runs": 10, "vary": {
+    ...     "initial.theta_deg": {"rotation": "uniform"}}})
+    >>> study.runs, study.columns()
+    (10, ['initial.theta_deg[1]', 'initial.theta_deg[2]', 'initial.theta_deg[3]'])
+    """
+    data, path, folder = _read(source)
+    data.setdefault("name", path.stem if path is not None else "study")
+    problems: list[str] = []
+    _unknown(data, _TOP, "", problems)
+    name, runs, seed, only = _counts(data, problems)
+    capture, report, engine = _tables(data, problems)
+    cone, final, batch = _criterion(capture, engine, problems)
+    scenario_file = _scenario_file(data, folder, problems)
+    base, set_items = _base(data, scenario_file, problems)
+    vary = _vary(data, base, problems)
+    quantities = _map(report, vary, problems)
+    if not problems:
+        _first_sample(base, vary, int(seed), problems)
     if problems:
-        raise StudyError(where, problems)
+        raise StudyError(path if path is not None else "<mapping>", problems)
+    only = None if only is None else tuple(sorted(set(only)))
     canonical = {
         "name": name,
         "scenario": base.to_dict(),
@@ -390,7 +416,7 @@ def load_study(source) -> Study:
         "seed": int(seed),
         "vary": [[d.key, d.kind, list(d.args), d.size] for d in vary],
         "capture": [cone, final],
-        "only": None if only is None else sorted(set(only)),
+        "only": None if only is None else list(only),
     }
     return Study(
         name=name,
@@ -403,8 +429,8 @@ def load_study(source) -> Study:
         seed=int(seed),
         capture_cone_deg=float(cone),
         capture_final_orbits=float(final),
-        map=(quantities[0], quantities[1]),
+        map=quantities,
         batch_size=None if batch is None else int(batch),
         text=json.dumps(canonical, sort_keys=True),
-        only=None if only is None else tuple(sorted(set(only))),
+        only=only,
     )
