@@ -56,12 +56,12 @@ def batches(todo: list[int], size: int) -> list[list[int]]:
 
 
 def batch_size(study: Study, n_todo: int, workers: int) -> int:
-    """Runs per task: about TASK_SECONDS of work, and at least 4 tasks per worker when the study
-    is small, so that the workers share it evenly."""
+    """Runs per task: about TASK_SECONDS of work, and at least 8 tasks per worker when the study
+    is small, so that the workers finish together."""
     if study.batch_size is not None:
         return study.batch_size
     by_time = max(1, round(TASK_SECONDS / estimated_run_s(study)))
-    by_share = max(1, math.ceil(n_todo / (4 * max(1, workers))))
+    by_share = max(1, math.ceil(n_todo / (8 * max(1, workers))))
     return max(1, min(by_time, by_share))
 
 

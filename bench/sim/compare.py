@@ -13,7 +13,7 @@ from .cases import Case, make_case
 from .config import REF_RTOL, THETA1_LIMIT_DEG, Sweep, atol_for
 from .lambdify_route import lambdify_point
 from .point import Point
-from .runtime_drivers import cvodes_point, rk4_adaptive_point, rk4_fixed_point
+from .runtime_drivers import cvodes_point, dop853_point, rk4_adaptive_point, rk4_fixed_point
 
 
 def case1_horizon(quat, euler, period: float) -> float:
@@ -65,11 +65,13 @@ def reference(case: Case, quat) -> Reference:
 
 
 def sweep_points(case: Case, quat, euler, lam_rhs, sw: Sweep) -> dict:
-    """Every route over its sweep, in this order: "runtime" (CVODES Adams, quaternion), "other"
-    (CVODES Adams, Euler; BDF in the full sweep), "rk4" (step doubling, fixed), "lambdify"."""
+    """Every route over its sweep, in this order: "runtime" (DOP853, quaternion: the default),
+    "other" (CVODES Adams, quaternion and Euler; BDF in the full sweep), "rk4" (step doubling,
+    fixed), "lambdify"."""
     rep = sw.repeat
-    rt_points = [cvodes_point(case, quat, r, atol_for(r), repeat=rep) for r in sw.rt_tols]
-    other = [cvodes_point(case, euler, r, atol_for(r), repeat=rep) for r in sw.rt_tols]
+    rt_points = [dop853_point(case, quat, r, atol_for(r), repeat=rep) for r in sw.rt_tols]
+    other = [cvodes_point(case, quat, r, atol_for(r), repeat=rep) for r in sw.rt_tols]
+    other += [cvodes_point(case, euler, r, atol_for(r), repeat=rep) for r in sw.rt_tols]
     if not sw.quick:
         bdf = sw.rt_tols[::2]
         other += [cvodes_point(case, quat, r, atol_for(r), "bdf", repeat=rep) for r in bdf]

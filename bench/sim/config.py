@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 
-TARGET_RATIO = 20.0  # lambdify + DOP853 time ÷ this runtime's time, at equal accuracy
+TARGET_RATIO = 150.0  # issue "integration at the cost of its function evaluations"
 TARGET_CASE1_S = 1.0  # the full 20-orbit case1 at its own tolerances
 THETA1_LIMIT_DEG = 60.0  # case1's horizon: until the reference has |θ1| over this
 REF_RTOL = 1e-13  # the reference: CVODES Adams, quaternion, atol = 1e-3·rtol

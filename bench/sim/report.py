@@ -72,7 +72,7 @@ def print_equal_accuracy(name: str, lam: list, rt_points: list, euler_pts: list,
     the ratio; then the smallest ratio against the target."""
     print(
         f"\nat equal accuracy ({name}): lambdify + DOP853 vs this runtime "
-        f"(CVODES adams, quaternion; also its Euler form)"
+        f"(DOP853, quaternion: the default; also CVODES adams, Euler form)"
     )
     print(
         f"{'tol':>7s} {'err max':>8s} {'lambdify s':>11s} {'runtime s':>10s} {'ratio':>9s} "

@@ -1,4 +1,4 @@
-"""This runtime's integrators on a case, timed: CVODES and RK4-Gill (step doubling, fixed)."""
+"""This runtime's integrators on a case, timed: DOP853 (the default), CVODES and RK4-Gill."""
 
 from __future__ import annotations
 
@@ -34,6 +34,15 @@ def cvodes_point(case: Case, model, rtol, atol, method="adams", repeat=3) -> Poi
     finished = r.finished and len(r.t) == len(case.t_out)
     route = f"runtime CVODES {method}, {model.form}"
     return to_point(route, f"{rtol:.0e}", r, wall, runs, model, finished)
+
+
+def dop853_point(case: Case, model, rtol, atol, repeat=3, max_step_s=10.0) -> Point:
+    """``lzeebe.Dop853`` at (rtol, atol) with the scenario default's longest step: what
+    ``integrator = "auto"`` runs on a compiled model."""
+    dp = lzeebe.Dop853(rtol=rtol, atol=atol, max_step_s=max_step_s)
+    r, wall, runs = timed_runs(dp, case, model, repeat)
+    finished = r.finished and len(r.t) == len(case.t_out)
+    return to_point(f"runtime DOP853, {model.form}", f"{rtol:.0e}", r, wall, runs, model, finished)
 
 
 def rk4_adaptive_point(case: Case, model, rtol, atol, repeat=3) -> Point:
