@@ -238,7 +238,7 @@ def simulate(
     progress: bool = False,
     integrator: Integrator | None = None,
     quiet: bool = True,
-    keep: bool | None = None,
+    keep: bool = False,
 ) -> Run:
     """Integrate a scenario and return the :class:`Run`.
 
@@ -247,8 +247,9 @@ def simulate(
         at a time, params.json is there from the start, summary.json and the plots come at the
         end. It is checked before anything runs (OutputError names it if it cannot be written).
         Without ``out`` nothing is written (:meth:`Run.save` writes it later).
-    keep: hold the whole table in memory (the default without ``out``); with ``out`` the
-        default is False, so that a run of any length takes bounded memory.
+    keep: with ``out``, also hold the whole table in memory (default False, so that a run of
+        any length takes bounded memory; ``Run.table`` then reads trajectory.csv). Without
+        ``out`` the table is always kept.
     progress: show a progress bar in orbits on stderr (on a terminal).
     integrator: an :class:`lzeebe.Cvodes`, :class:`lzeebe.Dop853` or :class:`lzeebe.RK4Gill` to
         use instead of the one the scenario's [run] section names.
@@ -265,7 +266,7 @@ def simulate(
     """
     t_start = time.perf_counter()
     out = writable_folder(out) if out is not None else None
-    keep = out is None if keep is None else bool(keep)
+    keep = True if out is None else bool(keep)  # in memory, the table is all there is
     craft = Spacecraft.from_scenario(scenario)
     n = scenario.n_booms
     model = load_model(n, scenario.run.attitude)
