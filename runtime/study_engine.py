@@ -30,7 +30,7 @@ from .outputs import atomic_write_json, atomic_write_text
 from .run import writable_folder
 from .study_file import Study, StudyError
 from .study_report import capture_map, summary, tilt_histogram
-from .study_run import RESULT_COLUMNS, run_batch
+from .study_run import RESULT_COLUMNS, failed_row, run_batch
 
 __all__ = ["ResultsFile", "batches", "run_study"]
 
@@ -193,12 +193,15 @@ def run_study(
         from distributed import as_completed
 
         remote = client.scatter(study, broadcast=True)
-        futures = [
-            client.submit(run_batch, remote, ks, keep_dir, pure=False, retries=2)
+        futures = {
+            client.submit(run_batch, remote, ks, keep_dir, pure=False, retries=2): ks
             for ks in batches(todo, size)
-        ]
+        }
         for fut in as_completed(futures):
-            rows = fut.result()
+            try:
+                rows = fut.result()
+            except Exception as exc:  # the batch itself failed (e.g. its workers kept dying)
+                rows = [failed_row(study, k, f"{type(exc).__name__}: {exc}") for k in futures[fut]]
             results.append(rows)
             compute += sum(r["wall_s"] for r in rows)
             if bar is not None:

@@ -13,7 +13,7 @@ from .capture import classify
 from .run import simulate
 from .study_file import Study
 
-__all__ = ["RESULT_COLUMNS", "run_batch", "run_one"]
+__all__ = ["RESULT_COLUMNS", "failed_row", "run_batch", "run_one"]
 
 #: results.csv's columns after `run` and the varied keys (../shared/spec/study.md)
 RESULT_COLUMNS = (
@@ -83,9 +83,16 @@ def run_one(study: Study, k: int, keep_dir: Path | None = None) -> dict:
             }
         )
     except Exception as exc:  # one bad run is a row that says why, not a lost study
-        row.update({c: None for c in RESULT_COLUMNS})
-        row.update({"captured": 0, "finished": 0, "stopped_reason": f"{type(exc).__name__}: {exc}"})
+        row = failed_row(study, k, f"{type(exc).__name__}: {exc}")
     row["wall_s"] = time.perf_counter() - w0
+    return row
+
+
+def failed_row(study: Study, k: int, reason: str) -> dict:
+    """The results row of a run that could not be made: its sample, finished = 0 and why."""
+    row: dict = {"run": k, **_sample_columns(study, study.sample(k))}
+    row.update({c: None for c in RESULT_COLUMNS})
+    row.update({"captured": 0, "finished": 0, "stopped_reason": reason, "wall_s": 0.0})
     return row
 
 

@@ -348,3 +348,34 @@ def test_only_runs_those_runs_with_their_own_samples(one_worker_results, tmp_pat
     pd.testing.assert_frame_equal(without_wall(table), without_wall(one[one["run"].isin([1, 5])]))
     with pytest.raises(lzeebe.study.StudyError, match="only = \\[8\\]"):
         lzeebe.study.load_study({**small_study(), "only": [8]})
+
+
+def test_runs_that_stop_are_recorded_with_why_and_exit_1(tmp_path):
+    study = small_study(runs=3, orbits=1)
+    study["set"] = {**study["set"], "run.attitude": "euler"}
+    # 3–4 °/s, far above the booms' 0.0235 rad/s: the runs stop early (the Euler limit, or
+    # the booms' linear model diverging under the spin's compression)
+    study["vary"] = {"initial.omega_deg_s": {"isotropic": [3.0, 4.0]}}
+    path = tmp_path / "s.toml"
+    path.write_text(_toml(study))
+    res = subprocess.run(
+        [*LZEEBE, "study", str(path), "--out", str(tmp_path / "o"), "--workers", "1", "--quiet"],
+        capture_output=True,
+        text=True,
+    )
+    assert res.returncode == 1, res.stderr
+    table = pd.read_csv(tmp_path / "o" / "results.csv", keep_default_na=False)
+    assert (table["finished"] == 0).all()
+    assert all(r.strip() for r in table["stopped_reason"])  # each says why
+    s = json.loads((tmp_path / "o" / "summary.json").read_text())
+    assert s["failed"] == 3 and s["completed"] == 0 and s["capture_probability"] is None
+
+
+def test_a_failed_run_row_keeps_its_sample():
+    from lzeebe.runtime.study_run import RESULT_COLUMNS, failed_row
+
+    study = lzeebe.study.load_study(small_study())
+    row = failed_row(study, 3, "RuntimeError: boom")
+    assert row["run"] == 3 and row["finished"] == 0 and row["stopped_reason"].endswith("boom")
+    assert row["initial.omega_deg_s[1]"] == study.sample(3)["initial.omega_deg_s"][0]
+    assert set(RESULT_COLUMNS) <= set(row)
