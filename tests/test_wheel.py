@@ -93,6 +93,8 @@ def test_simulate_a_shipped_case_from_another_folder(installed, tmp_path):
     summary = json.loads((tmp_path / "r" / "summary.json").read_text())
     assert summary["finished"] is True
     assert summary["t_end_s"] > 1000.0
+    if shutil.which("cc") or shutil.which("gcc"):  # dop853.c shipped and compiled from the wheel
+        assert summary["integrator"] == "dop853" and summary["backend"] == "compiled"
     rows = (tmp_path / "r" / "trajectory.csv").read_text().splitlines()
     assert rows[0].startswith("t_s,theta1_rad") and len(rows) > 100
 
