@@ -15,11 +15,9 @@ import casadi as ca
 import numpy as np
 
 from .integrators import (
-    EULER_LIMIT_RAD,
     Collector,
     Integration,
     checked_grid,
-    euler_limit_message,
     interrupted_message,
 )
 from .loader import Model
@@ -124,21 +122,10 @@ class Cvodes:
         reason = None
         xcur = np.asarray(x0, dtype=float)
 
+        theta1 = th1 if euler else None
+
         def accept(grid, is_output, xf, nu):
-            """Keep the output instants of (grid, xf); return a reason to stop, or None."""
-            xf = np.asarray(xf)
-            bad = ~np.isfinite(xf).all(axis=1)
-            if euler:
-                bad |= np.abs(xf[:, th1]) > EULER_LIMIT_RAD
-            stop = int(np.argmax(bad)) if bad.any() else len(grid)
-            keep = np.flatnonzero(np.asarray(is_output[:stop], dtype=bool))
-            rows.add_block(np.asarray(grid, dtype=float)[keep], xf[keep], nu)
-            if stop == len(grid):
-                return None
-            tt, xx = grid[stop], xf[stop]
-            if not np.all(np.isfinite(xx)):
-                return f"the state became non-finite near t = {tt:.6g} s"
-            return euler_limit_message(xx[th1], tt)
+            return rows.add_checked(grid, is_output, xf, nu, theta1)
 
         try:
             for seg in schedule.segments():

@@ -32,7 +32,6 @@ from .integrators import (
     Collector,
     Integration,
     checked_grid,
-    euler_limit_message,
     interrupted_message,
 )
 from .loader import ModelError, _cache_lock, _compile, cache_root
@@ -171,14 +170,18 @@ class RowMap:
 
 
 def available(model) -> bool:
-    """Whether DOP853 can run on ``model``: it is compiled, and dop853.c compiles here."""
-    if model.backend != "compiled" or compiled_function(model, "f") is None:
-        return False
-    try:
-        _library()
-    except (ModelError, OSError):
-        return False
-    return True
+    """Whether DOP853 can run on ``model``: it is compiled, and dop853.c compiles here. Asked
+    once per model (every simulate asks, through integrator = "auto")."""
+    known = model.__dict__.get("_dop853_available")
+    if known is None:
+        known = model.backend == "compiled" and compiled_function(model, "f") is not None
+        if known:
+            try:
+                _library()
+            except (ModelError, OSError):
+                known = False
+        model.__dict__["_dop853_available"] = known
+    return known
 
 
 class _Segments:
@@ -327,7 +330,9 @@ class Dop853:
             for seg in schedule.segments():
                 grid, is_output = checked_grid(seg, euler)
                 n, xf, status, t_reached = core(seg.ta, grid, xcur, seg.nu, *check)
-                reason = self._keep(rows, grid[:n], is_output[:n], xf, seg.nu, euler, th1)
+                reason = rows.add_checked(
+                    grid[:n], is_output[:n], xf, seg.nu, th1 if euler else None
+                )
                 if reason is None and status != OK:
                     reason = self._failure(status, t_reached, seg)
                 if reason:
@@ -338,22 +343,6 @@ class Dop853:
         except KeyboardInterrupt:
             reason = interrupted_message(rows.last[0])
         return rows.result(reason, core.steps, core.nfev, time.perf_counter() - w0)
-
-    @staticmethod
-    def _keep(rows, grid, is_output, xf, nu, euler, th1) -> str | None:
-        """Keep the output instants of (grid, xf) up to the first bad one; the reason to stop
-        there, or None."""
-        bad = ~np.isfinite(xf).all(axis=1)
-        if euler:
-            bad |= np.abs(xf[:, th1]) > EULER_LIMIT_RAD
-        stop = int(np.argmax(bad)) if bad.any() else len(grid)
-        keep = np.flatnonzero(is_output[:stop])
-        rows.add_block(grid[keep], xf[keep], nu)
-        if stop == len(grid):
-            return None
-        if not np.all(np.isfinite(xf[stop])):
-            return f"the state became non-finite near t = {grid[stop]:.6g} s"
-        return euler_limit_message(xf[stop, th1], grid[stop])
 
     def _failure(self, status: int, t: float, seg) -> str:
         where = f"after t = {t:.6g} s (in the segment {seg.ta:.6g}–{seg.tb:.6g} s)"

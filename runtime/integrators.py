@@ -74,6 +74,23 @@ class Collector:
         if self.sink is not None and len(self._t) >= self.block_rows:
             self.flush()
 
+    def add_checked(self, grid, is_output, xf, nu: float, theta1: int | None) -> str | None:
+        """Keep the output instants of (grid, xf) up to the first state that is non-finite or,
+        with ``theta1`` (θ1's index, Euler form), past the Euler limit; the reason to stop
+        there, or None."""
+        grid, xf = np.asarray(grid, dtype=float), np.asarray(xf)
+        bad = ~np.isfinite(xf).all(axis=1)
+        if theta1 is not None:
+            bad |= np.abs(xf[:, theta1]) > EULER_LIMIT_RAD
+        stop = int(np.argmax(bad)) if bad.any() else len(grid)
+        keep = np.flatnonzero(np.asarray(is_output[:stop], dtype=bool))
+        self.add_block(grid[keep], xf[keep], nu)
+        if stop == len(grid):
+            return None
+        if not np.all(np.isfinite(xf[stop])):
+            return f"the state became non-finite near t = {grid[stop]:.6g} s"
+        return euler_limit_message(xf[stop, theta1], grid[stop])
+
     def arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         return (
             np.array(self._t),
