@@ -379,3 +379,15 @@ def test_a_failed_run_row_keeps_its_sample():
     assert row["run"] == 3 and row["finished"] == 0 and row["stopped_reason"].endswith("boom")
     assert row["initial.omega_deg_s[1]"] == study.sample(3)["initial.omega_deg_s"][0]
     assert set(RESULT_COLUMNS) <= set(row)
+
+
+def test_every_study_key_is_in_docs_study_md():
+    from lzeebe.runtime import study_file
+
+    doc = (REPO / "docs" / "study.md").read_text(encoding="utf-8")
+    keys = {f"`{k}`" for k in study_file._TOP - {"set", "vary", "capture", "report", "engine"}}
+    keys |= {f"`[{t}]" for t in ("set", "vary", "capture", "report", "engine")}
+    keys |= {f"[capture] {k}" for k in study_file._CAPTURE}
+    keys |= {f"[report] {k}" for k in study_file._REPORT}
+    keys |= {f"[engine] {k}" for k in study_file._ENGINE}
+    assert [k for k in keys if k not in doc] == []
