@@ -134,7 +134,7 @@ def _study(args) -> int:
 
 def _linearize(args) -> int:
     import lzeebe
-    from lzeebe.runtime.linearize import strict_json
+    from lzeebe.runtime.outputs import to_jsonable
 
     try:
         lin = lzeebe.linearize(lzeebe.load_scenario(args.scenario, list(args.set or [])))
@@ -146,7 +146,7 @@ def _linearize(args) -> int:
         path = Path(args.json)
         try:
             path.parent.mkdir(parents=True, exist_ok=True)
-            text = json.dumps(strict_json(lin.to_dict()), indent=2, allow_nan=False)
+            text = json.dumps(to_jsonable(lin.to_dict()), indent=2, allow_nan=False)
             path.write_text(text + "\n", encoding="utf-8")
         except OSError as exc:
             print(f"lzeebe linearize: cannot write {path}: {exc}", file=sys.stderr)

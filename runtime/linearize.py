@@ -432,14 +432,3 @@ def _shape_text(shape: dict) -> str:
         if a >= 0.1
     ]
     return ", ".join(parts)
-
-
-def strict_json(obj):
-    """The result with NaN and ±inf as null, so that the JSON is strict."""
-    if isinstance(obj, dict):
-        return {k: strict_json(v) for k, v in obj.items()}
-    if isinstance(obj, list | tuple):
-        return [strict_json(v) for v in obj]
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    return obj

@@ -3,7 +3,6 @@ over two quantities, the histogram of the final tilt, and a short text report.""
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import numpy as np
@@ -130,7 +129,3 @@ def text_report(s: dict) -> str:
             + ("" if rate is None else f", {rate:,.0f} runs per core-hour"),
         ]
     )
-
-
-def finite_or_none(v):
-    return None if isinstance(v, float) and not math.isfinite(v) else v

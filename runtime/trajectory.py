@@ -8,11 +8,10 @@ import numpy as np
 
 from . import ephemeris
 from .attitude import euler_from_dcm
-from .integrators import Integration
 from .loader import Model
 from .spacecraft import Spacecraft
 
-__all__ = ["trajectory_columns", "trajectory_table"]
+__all__ = ["TrajectoryBlocks", "dcm", "trajectory_columns"]
 
 
 def trajectory_columns(n_booms: int) -> list[str]:
@@ -102,7 +101,7 @@ class TrajectoryBlocks:
     """States → rows of the trajectory table, one block at a time (θ unwrapped across blocks).
 
     >>> blocks = TrajectoryBlocks(craft, model)
-    >>> table = np.vstack([blocks(t, x) for t, x in chunks])   # = trajectory_table of the whole
+    >>> table = np.vstack([blocks(t, x) for t, x in chunks])   # = the table of the whole run
     """
 
     def __init__(self, craft: Spacecraft, model: Model):
@@ -151,8 +150,3 @@ class TrajectoryBlocks:
             jac = model.mapped("jacobi", rows)(x.T, np.asarray(t, dtype=float), self.pvec)
         table[:, sl["jacobi"]] = np.array(jac).ravel()
         return table
-
-
-def trajectory_table(craft: Spacecraft, model: Model, run: Integration) -> np.ndarray:
-    """One row per output instant of a whole run, in the columns of :func:`trajectory_columns`."""
-    return TrajectoryBlocks(craft, model)(run.t, run.x)
