@@ -75,6 +75,7 @@ def parameter_values(names: list[str]) -> np.ndarray:
         val.update(
             {
                 f"beta{i}": np.radians(beta),
+                f"gamma{i}": 0.0,
                 f"ltip{i}": 25.0,
                 f"b{i}": 33.6879,
                 f"J{i}": 1145.833,

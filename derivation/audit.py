@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from . import energy, report_forms
-from .booms import PHI, X_ALONG, boom_position
+from .booms import PHI, X_ALONG, boom_axes, boom_position
 
 
 @dataclass
@@ -96,10 +96,18 @@ def audit_steps(d) -> list[AuditStep]:
         add(
             "(22)–(23)",
             "u_2 for β_2 = 120°: −(√3/2)v_2 i − ½v_2 j + w_2 k",
-            boom_position(b2) - X_ALONG * sp.Matrix([sp.cos(b2.beta), sp.sin(b2.beta), 0]),
+            boom_position(b2) - X_ALONG * boom_axes(b2)[0],
             u2,
             beta,
         )
+    triad = sp.Matrix.hstack(*boom_axes(s.booms[0]))
+    add(
+        "(22) check",
+        "[e_i n_i w_i] orthonormal for every β_i, γ_i",
+        sp.simplify(triad.T * triad),
+        sp.eye(3),
+    )
+    add("(22) check", "w_i = e_i × n_i (right-handed)", triad[:, 0].cross(triad[:, 1]), triad[:, 2])
     add("(72)", "tip positions r_i(ℓ_i) + u_i(ℓ_i)", sp.Matrix.hstack(*d["tips"]))
     add(
         "(27)→(37)",
@@ -143,12 +151,29 @@ def audit_steps(d) -> list[AuditStep]:
     earth_pointing.update({s.dcm[r, c]: int(r == c) for r in range(3) for c in range(3)})
     bm = s.booms[0]
     a1 = energy.axial_load_factor(s, bm).xreplace(earth_pointing)
-    add("(39) check", "a = 3Ω² for a boom along the local vertical", a1.subs(bm.beta, 0), 3 * om**2)
-    add("(39) check", "a = 0 for a boom along the velocity", a1.subs(bm.beta, sp.pi / 2), 0)
+    in_plane = {bm.gamma: 0}
+    add(
+        "(39) check",
+        "a = 3Ω² for a boom along the local vertical",
+        a1.subs(in_plane | {bm.beta: 0}),
+        3 * om**2,
+    )
+    add(
+        "(39) check",
+        "a = 0 for a boom along the velocity",
+        a1.subs(in_plane | {bm.beta: sp.pi / 2}),
+        0,
+    )
     # Body x along the orbit normal c: ω = Ω x, and x ⊥ a (l11 = 0).
     along_c = {s.omega[0]: om, s.omega[1]: 0, s.omega[2]: 0, s.dcm[0, 0]: 0}
-    a_c = energy.axial_load_factor(s, bm).xreplace(along_c).subs(bm.beta, 0)
+    a_c = energy.axial_load_factor(s, bm).xreplace(along_c).subs(in_plane | {bm.beta: 0})
     add("(39) check", "a = −Ω² for a boom along the orbit normal", a_c, -(om**2))
+    add(
+        "(39) check",
+        "a = −Ω² for a boom out of the plane (γ = 90°), Earth-pointing",
+        sp.simplify(a1.subs(bm.gamma, sp.pi / 2)),
+        -(om**2),
+    )
     add("(80)–(84)", "Rayleigh's function F = ½ΣC_i(q̇_{2i−1}² + q̇_{2i}²)", d["F"])
     add("(84), (88)", "Q_D = −∂F/∂q̇", d["Q_D"], report_forms.damping_84(s) if m.damping else None)
     if m.radiation:

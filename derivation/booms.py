@@ -2,9 +2,13 @@
 
 A point of boom i at distance x from C, in body components::
 
-    r_i + u_i = x e_i + φ_i(x) (q_{2i−1} n_i + q_{2i} k)                            (22), (23), (33)
+    r_i + u_i = x e_i + φ_i(x) (q_{2i−1} n_i + q_{2i} w_i)                          (22), (23), (33)
 
-with e_i = (cos β_i, sin β_i, 0), n_i = (−sin β_i, cos β_i, 0), k = (0, 0, 1). An integral over
+with the boom axis e_i = (cos γ_i cos β_i, cos γ_i sin β_i, sin γ_i) at azimuth β_i and elevation
+γ_i above the spacecraft plane, n_i = (−sin β_i, cos β_i, 0) horizontal and normal to the boom,
+and w_i = e_i × n_i = (−sin γ_i cos β_i, −sin γ_i sin β_i, cos γ_i). The report's booms lie in
+the plane: γ_i = 0 gives its e_i = (cos β_i, sin β_i, 0), n_i and w_i = k = (0, 0, 1). An
+integral over
 the boom's mass ``dm_i = [ρ_i + M_i δ(x − ℓ_i)] dx`` of a polynomial in x and φ_i(x) is carried
 out by replacing each moment by its modal integral (:func:`modal_moment`).
 """
@@ -18,23 +22,32 @@ X_ALONG = sp.Symbol("x", real=True)  # distance along a boom from C (not {X}, th
 PHI = sp.Symbol("varphi", real=True)
 
 
-def boom_axes(beta) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
-    """(e_i, n_i, k): along boom i, in-plane transverse, out of plane. Eqs. (22)–(23)."""
-    e = sp.Matrix([sp.cos(beta), sp.sin(beta), 0])
-    n = sp.Matrix([-sp.sin(beta), sp.cos(beta), 0])
-    return e, n, sp.Matrix([0, 0, 1])
+def boom_axes(boom) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
+    """(e_i, n_i, w_i): along boom i, the direction of v_i, the direction of w_i. Eqs. (22)–(23).
+
+    e_i = (cos γ cos β, cos γ sin β, sin γ),  n_i = (−sin β, cos β, 0),  w_i = e_i × n_i
+
+    an orthonormal right-handed triad for every β_i, γ_i; at γ_i = 0 it is the report's
+    (cos β_i, sin β_i, 0), (−sin β_i, cos β_i, 0), (0, 0, 1).
+    """
+    cb, sb = sp.cos(boom.beta), sp.sin(boom.beta)
+    cg, sg = sp.cos(boom.gamma), sp.sin(boom.gamma)
+    e = sp.Matrix([cg * cb, cg * sb, sg])
+    n = sp.Matrix([-sb, cb, 0])
+    w = sp.Matrix([-sg * cb, -sg * sb, cg])
+    return e, n, w
 
 
 def boom_position(boom) -> sp.Matrix:
-    """r_i + u_i = x e_i + φ_i(x)(q_{2i−1} n_i + q_{2i} k), Eqs. (22)–(23), (33)."""
-    e, n, k = boom_axes(boom.beta)
-    return X_ALONG * e + PHI * (boom.qv * n + boom.qw * k)
+    """r_i + u_i = x e_i + φ_i(x)(q_{2i−1} n_i + q_{2i} w_i), Eqs. (22)–(23), (33)."""
+    e, n, w = boom_axes(boom)
+    return X_ALONG * e + PHI * (boom.qv * n + boom.qw * w)
 
 
 def boom_elastic_velocity(boom) -> sp.Matrix:
-    """u̇_i = φ_i(x)(q̇_{2i−1} n_i + q̇_{2i} k), relative to the body axes, Eq. (23)."""
-    _, n, k = boom_axes(boom.beta)
-    return PHI * (boom.pv * n + boom.pw * k)
+    """u̇_i = φ_i(x)(q̇_{2i−1} n_i + q̇_{2i} w_i), relative to the body axes, Eq. (23)."""
+    _, n, w = boom_axes(boom)
+    return PHI * (boom.pv * n + boom.pw * w)
 
 
 def boom_tip_position(boom) -> sp.Matrix:

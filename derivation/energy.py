@@ -93,7 +93,7 @@ def axial_load_factor(s, boom) -> sp.Expr:
     Centrifugal part |ω × e_i|² plus the gravity-gradient part of the axial load along e_i.
     """
     w = sp.Matrix(s.omega)
-    e, _, _ = boom_axes(boom.beta)
+    e, _, _ = boom_axes(boom)
     la = local_vertical(s.dcm)
     omega = s.glob("Omega")
     return (w.T * w)[0] - (w.T * e)[0] ** 2 + omega**2 * (3 * (la.T * e)[0] ** 2 - 1)

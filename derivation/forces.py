@@ -67,15 +67,15 @@ def radiation_virtual_work(s) -> sp.Expr:
     """δW = Σ_i F_i · δR_i, Eq. (73), with R_i the tip position (72).
 
     A virtual displacement of the tip is δR_i = δφ × R_i + δu_i(ℓ_i) (rotation of the body plus
-    elastic displacement), δu_i(ℓ_i) = φ_i(ℓ_i)(δq_{2i−1} n_i + δq_{2i} k).
+    elastic displacement), δu_i(ℓ_i) = φ_i(ℓ_i)(δq_{2i−1} n_i + δq_{2i} w_i).
     """
     dq, dphi = virtual_symbols(s)
     dphi = sp.Matrix(dphi)
     work = sp.Integer(0)
     for bm, f in zip(s.booms, balloon_forces(s), strict=True):
-        _, n, k = boom_axes(bm.beta)
+        _, n, w = boom_axes(bm)
         tip = boom_tip_position(bm)
-        du = bm.phi * (dq[2 * bm.i - 2] * n + dq[2 * bm.i - 1] * k)
+        du = bm.phi * (dq[2 * bm.i - 2] * n + dq[2 * bm.i - 1] * w)
         work += (f.T * (dphi.cross(tip) + du))[0]
     return work
 

@@ -1,7 +1,8 @@
 """The report's closed forms, as transcribed in ``shared/paper/equations.md``: the *check*.
 
 Nothing here is used to build the equations; the derivation must reach these forms. The boom
-angles of the report are β = 0°, 120°, 240° (:func:`report_angles`).
+angles of the report are β = 0°, 120°, 240°, every boom in the spacecraft plane (γ = 0,
+:func:`report_angles`).
 """
 
 from __future__ import annotations
@@ -12,8 +13,9 @@ from .frames import skew
 
 
 def report_angles(s) -> dict:
-    """β_1, β_2, β_3 = 0, 2π/3, 4π/3 (the report's spacecraft)."""
-    return {bm.beta: sp.Rational(2 * (bm.i - 1), 3) * sp.pi for bm in s.booms}
+    """β_1, β_2, β_3 = 0, 2π/3, 4π/3 and γ_i = 0 (the report's spacecraft, booms in its plane)."""
+    angles = {bm.beta: sp.Rational(2 * (bm.i - 1), 3) * sp.pi for bm in s.booms}
+    return angles | {bm.gamma: sp.Integer(0) for bm in s.booms}
 
 
 def dcm_10(theta) -> sp.Matrix:

@@ -2,18 +2,19 @@
 
 A :class:`ModelDescription` fixes only what changes the *structure* of the equations: the boom
 count, the modes per boom, and which effects are derived into them. Every physical constant
-(hub inertia, boom angles β_i, modal integrals b_i, J_i, k_i, G_i, C_i, φ_i(ℓ_i), balloon radii
-and coefficients, Ω, I/c, the orbit and Sun angles) stays a symbol, so one derivation serves every
-spacecraft with that boom count. The four-boom design of the report's conclusion is
-``ModelDescription(n_booms=4)``.
+(hub inertia, boom azimuths β_i and elevations γ_i, modal integrals b_i, J_i, k_i, G_i, C_i,
+φ_i(ℓ_i), balloon radii and coefficients, Ω, I/c, the orbit and Sun angles) stays a symbol, so
+one derivation serves every spacecraft with that boom count, planar or not. The four-boom
+designs (the report's tetrahedron, or four booms in the plane) are ``ModelDescription(n_booms=4)``.
 
 State order (Eq. 58), stated here once and used everywhere::
 
     x = (p_1..p_2n, ω_x, ω_y, ω_z, q_1..q_2n, attitude)        # EOM: [A] ẋ = {X}
 
 with ``attitude = θ1, θ2, θ3`` (Euler form, the report's) or ``e0, e1, e2, e3`` (a unit
-quaternion of the body relative to the orbital axes abc). Boom i carries q_{2i−1} = v_i (in the
-spacecraft plane) and q_{2i} = w_i (out of it); p_k = q̇_k.
+quaternion of the body relative to the orbital axes abc). Boom i carries q_{2i−1} = v_i (along
+n_i, horizontal and normal to the boom) and q_{2i} = w_i (along e_i × n_i: out of the spacecraft
+plane for a boom in it); p_k = q̇_k.
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ ATTITUDE_FORMS = ("euler", "quaternion")
 class ModelDescription:
     """What the derivation is asked to derive.
 
-    n_booms: number of booms in the spacecraft plane (the report: 3).
+    n_booms: number of booms (the report: 3); each one's direction (β_i, γ_i) is a parameter.
     modes_per_boom: bending modes per boom and direction (the report: 1; only 1 is derived).
     gravity_gradient, radiation, damping, axial_stiffening: effects derived into the equations.
     """
@@ -87,7 +88,8 @@ class BoomSymbols:
     """Symbols of boom i (1-based index ``i``); units in brackets."""
 
     i: int
-    beta: sp.Symbol  # angle in the spacecraft plane from x [rad]
+    beta: sp.Symbol  # azimuth in the spacecraft plane from x [rad]
+    gamma: sp.Symbol  # elevation above the spacecraft plane [rad] (the report: 0)
     ltip: sp.Symbol  # distance from C to the tip (balloon centre) [m]
     b: sp.Symbol  # ∫ x φ dm [kg^½ m], Eq. (35)
     J: sp.Symbol  # ∫ x² dm [kg m²], Eq. (36)
@@ -97,8 +99,8 @@ class BoomSymbols:
     phi: sp.Symbol  # φ_i(ℓ_i) [kg^-½], Eq. (72)
     rb: sp.Symbol  # balloon radius [m]
     crd: sp.Symbol  # coefficient of diffuse reflection [–]
-    qv: sp.Symbol  # q_{2i−1}: in-plane modal coordinate [m kg^½]
-    qw: sp.Symbol  # q_{2i}: out-of-plane modal coordinate [m kg^½]
+    qv: sp.Symbol  # q_{2i−1}: modal coordinate along n_i (in-plane) [m kg^½]
+    qw: sp.Symbol  # q_{2i}: modal coordinate along w_i (out of plane) [m kg^½]
     pv: sp.Symbol
     pw: sp.Symbol
 
@@ -127,7 +129,7 @@ class ModelSymbols:
         p = _syms([f"p{k}" for k in range(1, n + 1)])
         booms = []
         for i in range(1, m.n_booms + 1):
-            names = ["beta", "ltip", "b", "J", "k", "G", "C", "phi", "rb", "crd"]
+            names = ["beta", "gamma", "ltip", "b", "J", "k", "G", "C", "phi", "rb", "crd"]
             s = dict(zip(names, _syms([f"{nm}{i}" for nm in names]), strict=True))
             booms.append(
                 BoomSymbols(
@@ -181,7 +183,7 @@ class ModelSymbols:
         """The parameter vector, in order: globals, hub inertia, then boom by boom."""
         out = list(self.globals_) + list(self.hub.values())
         for bm in self.booms:
-            out += [bm.beta, bm.ltip, bm.b, bm.J, bm.k, bm.G, bm.C, bm.phi, bm.rb, bm.crd]
+            out += [bm.beta, bm.gamma, bm.ltip, bm.b, bm.J, bm.k, bm.G, bm.C, bm.phi, bm.rb, bm.crd]
         return out
 
 
@@ -203,7 +205,8 @@ PARAMETER_DOCS = {
     "Jxyo": ("kg m²", "hub product of inertia ∫xy dm"),
     "Jxzo": ("kg m²", "hub product of inertia ∫xz dm"),
     "Jyzo": ("kg m²", "hub product of inertia ∫yz dm"),
-    "beta": ("rad", "boom angle β_i in the spacecraft plane, from x"),
+    "beta": ("rad", "boom azimuth β_i in the spacecraft plane, from x"),
+    "gamma": ("rad", "boom elevation γ_i above the spacecraft plane (0 in the report)"),
     "ltip": ("m", "distance from C to the boom tip"),
     "b": ("kg^½ m", "modal integral b_i = ∫ x φ dm (Eq. 35)"),
     "J": ("kg m²", "boom-and-balloon inertia J_i = ∫ x² dm (Eq. 36)"),

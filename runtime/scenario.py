@@ -56,7 +56,7 @@ class Key:
     kind: str  # "number" | "bool" | "string" | "choice" | "list"
     default: object
     unit: str = ""
-    check: str = ""  # for numbers and list items: "", "> 0", ">= 0", "in [0, 1]"
+    check: str = ""  # for numbers and list items: a key of _CHECKS ("> 0", "in [0, 1]", …)
     doc: str = ""
     choices: tuple[str, ...] = ()
     length: str = ""  # for lists: "3", or "2n" (two per boom)
@@ -68,6 +68,7 @@ _CHECKS = {
     "> 0": lambda x: x > 0,
     ">= 0": lambda x: x >= 0,
     "in [0, 1]": lambda x: 0.0 <= x <= 1.0,
+    "in [-90, 90]": lambda x: -90.0 <= x <= 90.0,
 }
 
 # fmt: off
@@ -96,7 +97,10 @@ SCHEMA: tuple[Key, ...] = (
                    ("yz", 0.0))),
     # [[booms]]
     Key("booms.angle_deg", "number", REQUIRED, "deg", "",
-        "β, the boom's direction in the spacecraft plane, from x"),
+        "β, the boom's azimuth in the spacecraft plane, from x"),
+    Key("booms.elevation_deg", "number", 0.0, "deg", "in [-90, 90]",
+        "γ, the boom's angle above the spacecraft plane: axis e = (cos γ cos β, cos γ sin β, "
+        "sin γ), v along (−sin β, cos β, 0), w along e × v"),
     Key("booms.length_m", "number", 25.0, "m", "> 0", "ℓ"),
     Key("booms.root_radius_m", "number", 0.0, "m", ">= 0", "distance from C to the clamped root"),
     Key("booms.mass_per_length_kg_m", "number", 0.04, "kg/m", "> 0", "ρ"),

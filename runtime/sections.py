@@ -114,6 +114,7 @@ class BoomSection:
     """One [[booms]] table."""
 
     angle_deg: float
+    elevation_deg: float
     length_m: float
     root_radius_m: float
     mass_per_length_kg_m: float

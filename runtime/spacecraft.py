@@ -54,6 +54,7 @@ def _boom_values(i: int, bm, mode: BoomMode, damping: bool) -> dict:
     """The parameters of boom i (counted from 1): geometry, modal integrals, balloon."""
     return {
         f"beta{i}": math.radians(bm.angle_deg),
+        f"gamma{i}": math.radians(bm.elevation_deg),
         f"ltip{i}": bm.root_radius_m + bm.length_m,
         f"b{i}": mode.b,
         f"J{i}": mode.J,

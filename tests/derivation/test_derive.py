@@ -106,33 +106,43 @@ def test_dK_star_dt_term_vanishes(d4):
     assert sp.expand(kdot * sp.Matrix(s.p)) == sp.zeros(3, 1)
 
 
+TETRAHEDRAL = (
+    np.radians([0.0, 120.0, 240.0, 0.0]),
+    np.array([-np.arcsin(1 / 3)] * 3 + [np.pi / 2]),
+)
+PLANAR = (np.radians([0.0, 80.0, 185.0, 260.0]), np.zeros(4))
+SKEWED = (np.radians([10.0, 80.0, 185.0, 260.0]), np.radians([35.0, -60.0, 5.0, 89.0]))
+
+
+@pytest.mark.parametrize("design", ["planar", "tetrahedral", "skewed"])
 @pytest.mark.parametrize("root_radius", [0.0, 0.7])
-def test_four_boom_inertia_against_numerical_mass_integration(d4, root_radius):
-    """[J] of a four-boom spacecraft against quadrature over the deformed mass distribution."""
+def test_four_boom_inertia_against_numerical_mass_integration(d4, root_radius, design):
+    """[J] of a four-boom spacecraft against quadrature over the deformed mass distribution:
+    points x e_i + φ(x)(v_i n_i + w_i (e_i × n_i)) with e_i = (cos γ cos β, cos γ sin β, sin γ)."""
     s = d4.symbols
     rng = np.random.default_rng(7)
     length, rho, ei, tip = 25.0, 0.04, 5.0, 1.5
     mode = boom_mode(length, rho, ei, tip, root_radius)
-    betas = np.radians([0.0, 80.0, 185.0, 260.0])
+    betas, gammas = {"planar": PLANAR, "tetrahedral": TETRAHEDRAL, "skewed": SKEWED}[design]
     q = rng.normal(scale=0.3, size=8)
     hub = np.array([[8.0, -0.3, 0.1], [-0.3, 9.0, 0.2], [0.1, 0.2, 12.0]])
     xg, wg = np.polynomial.legendre.leggauss(80)
     sg = 0.5 * length * (xg + 1)
     wg = 0.5 * length * wg
     total = hub.copy()
-    for i, beta in enumerate(betas):
-        e = np.array([np.cos(beta), np.sin(beta), 0.0])
+    for i, (beta, gamma) in enumerate(zip(betas, gammas, strict=True)):
+        e = np.array([np.cos(gamma) * np.cos(beta), np.cos(gamma) * np.sin(beta), np.sin(gamma)])
         n = np.array([-np.sin(beta), np.cos(beta), 0.0])
-        k = np.array([0.0, 0.0, 1.0])
+        w = np.cross(e, n)
         pts = [(root_radius + sg[j], mode.phi(sg[j]), rho * wg[j]) for j in range(len(sg))]
         pts.append((root_radius + length, mode.phi_tip, tip))
         for x, phi, dm in pts:
-            r = x * e + phi * (q[2 * i] * n + q[2 * i + 1] * k)
+            r = x * e + phi * (q[2 * i] * n + q[2 * i + 1] * w)
             total += dm * (r @ r * np.eye(3) - np.outer(r, r))
     vals = {s.hub["xx"]: 8.0, s.hub["yy"]: 9.0, s.hub["zz"]: 12.0}
     vals.update({s.hub["xy"]: 0.3, s.hub["xz"]: -0.1, s.hub["yz"]: -0.2})
     for i, bm in enumerate(s.booms):
-        vals.update({bm.beta: betas[i], bm.b: mode.b, bm.J: mode.J})
+        vals.update({bm.beta: betas[i], bm.gamma: gammas[i], bm.b: mode.b, bm.J: mode.J})
     vals.update(dict(zip(s.q, q, strict=True)))
     derived = np.array(d4["J"].xreplace(vals).evalf(), dtype=float)
     assert np.allclose(derived, total, rtol=1e-10, atol=1e-9)

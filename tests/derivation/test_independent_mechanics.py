@@ -8,7 +8,10 @@ oriented by three body-fixed angles whose angular velocity is set to the general
 * Hub: a ``RigidBody`` with the inertia dyadic of Eq. (37) (products J_xy = ∫xy dm), or — as a
   second, fully particle-based variant — three pairs of ``Particle`` at ±r_k whose second moment
   reproduces the same inertia.
-* Boom i: ``N_PART`` particles at x_j e_i + f_j (q_{2i−1} n_i + q_{2i} k) with masses m_j and
+* Boom i, at azimuth β_i and elevation γ_i: its axis e_i = cos γ_i (cos β_i b_x + sin β_i b_y)
+  + sin γ_i b_z, n_i = −sin β_i b_x + cos β_i b_y, and w_i = e_i × n_i formed by
+  ``sympy.physics.vector``'s cross product. ``N_PART`` particles at
+  x_j e_i + f_j (q_{2i−1} n_i + q_{2i} w_i) with masses m_j and
   mode values f_j drawn at random and solved so that their discrete moments are exactly the
   modal integrals Σ m f² = 1, Σ m x f = b_i, Σ m x² = J_i, Σ m f = 0 (Eqs. 34–36): the kinetic
   energy of the particles is then exactly that of the modal field.
@@ -18,7 +21,7 @@ oriented by three body-fixed angles whose angular velocity is set to the general
   the body, whose generalized forces are −(k_i + ε_A a_i G_i) q − C_i q̇ on the elastic
   coordinates and zero on ω (a_i evaluated at the state and never differentiated).
 * Radiation: F_i = ν (I/c) π r_i² (1 + 4/9 c_rd,i) s_b applied at the tip point
-  ℓ_i e_i + φ_i(ℓ_i)(q_{2i−1} n_i + q_{2i} k).
+  ℓ_i e_i + φ_i(ℓ_i)(q_{2i−1} n_i + q_{2i} w_i).
 
 Kane's mass matrix and forcing (speeds ordered p_1..p_2n, ωx, ωy, ωz) are compared with the
 project's [A_dyn] and {X_dyn} = (Q*, N*) at random states and parameters. Values are matched by
@@ -47,6 +50,7 @@ MUTATIONS = (
     "product_sign",  # hub products of inertia with the opposite sign convention
     "no_centrifugal_axial",  # a_i without the centrifugal part |ω|² − (ω·e_i)²
     "radiation_at_root",  # radiation force applied on the undeformed boom axis
+    "w_along_z",  # w_i along the body z axis whatever the boom's elevation (the planar model)
 )
 
 
@@ -118,13 +122,14 @@ def build_kane_model(n: int, hub: str = "rigid", mutation: str | None = None):
 
     # Booms.
     for i in range(1, n + 1):
-        beta = _r(f"beta{i}")
-        e = sp.cos(beta) * bx + sp.sin(beta) * by
+        beta, gamma = _r(f"beta{i}"), _r(f"gamma{i}")
+        e = sp.cos(gamma) * (sp.cos(beta) * bx + sp.sin(beta) * by) + sp.sin(gamma) * bz
         n_i = -sp.sin(beta) * bx + sp.cos(beta) * by
+        w_i = bz if mutation == "w_along_z" else e.cross(n_i)
         qv, qw, pv, pw = q[2 * i - 2], q[2 * i - 1], p[2 * i - 2], p[2 * i - 1]
         for j in range(1, N_PART + 1):
             mj, xj, fj = _r(f"m{i}_{j}"), _r(f"x{i}_{j}"), _r(f"f{i}_{j}")
-            pt = c.locatenew(f"P{i}_{j}", xj * e + fj * (qv * n_i + qw * bz))
+            pt = c.locatenew(f"P{i}_{j}", xj * e + fj * (qv * n_i + qw * w_i))
             r = pt.pos_from(c)
             pt.set_vel(frame_b, r.dt(frame_b))
             pt.v1pt_theory(c, frame_n, frame_b)
@@ -133,7 +138,7 @@ def build_kane_model(n: int, hub: str = "rigid", mutation: str | None = None):
 
         # Tip point (balloon centre) and the coincident point of the body.
         ell, phi = _r(f"ltip{i}"), _r(f"phi{i}")
-        tip = c.locatenew(f"T{i}", ell * e + phi * (qv * n_i + qw * bz))
+        tip = c.locatenew(f"T{i}", ell * e + phi * (qv * n_i + qw * w_i))
         r_tip = tip.pos_from(c)
         tip.set_vel(frame_b, r_tip.dt(frame_b))
         tip.v1pt_theory(c, frame_n, frame_b)
@@ -157,7 +162,7 @@ def build_kane_model(n: int, hub: str = "rigid", mutation: str | None = None):
         damp = -_r(f"C{i}") if mutation == "damping_sign" else _r(f"C{i}")
         # Internal (modal) force: tip minus body point has partial velocity φ_i(ℓ_i) n_i, k
         # for p_{2i−1}, p_{2i}, and none for ω.
-        f_int = (-(stiff * qv + damp * pv) * n_i - (stiff * qw + damp * pw) * bz) / phi
+        f_int = (-(stiff * qv + damp * pv) * n_i - (stiff * qw + damp * pw) * w_i) / phi
         loads += [(tip, f_int), (body_pt, -f_int)]
 
     speeds = list(p) + list(w)  # the project's order: p_1..p_2n, ωx, ωy, ωz
@@ -239,7 +244,13 @@ def _boom_particles(rng, ell, b, big_j):
     raise RuntimeError("no particle set found")
 
 
-def random_values(n: int, rng, report_angles: bool = False) -> dict:
+TETRAHEDRON_ELEVATION = -np.arcsin(1 / 3)  # three booms below the plane, one along +z
+
+
+def random_values(n: int, rng, angles: str = "random") -> dict:
+    """A random state and spacecraft; ``angles``: "random" (β_i and γ_i anywhere), "planar"
+    (random β_i, γ_i = 0), "report" (β_i = 2π(i−1)/n, γ_i = 0) or "tetrahedral" (n = 4)."""
+    assert angles in ("random", "planar", "report", "tetrahedral")
     v: dict[str, float] = {}
     # State.
     for k in range(1, 2 * n + 1):
@@ -282,7 +293,14 @@ def random_values(n: int, rng, report_angles: bool = False) -> dict:
         v[f"h{k + 1}x"], v[f"h{k + 1}y"], v[f"h{k + 1}z"] = rk
     # Booms.
     for i in range(1, n + 1):
-        v[f"beta{i}"] = 2 * np.pi * (i - 1) / n if report_angles else rng.uniform(0, 2 * np.pi)
+        v[f"beta{i}"] = rng.uniform(0, 2 * np.pi)
+        v[f"gamma{i}"] = rng.uniform(-np.pi / 2, np.pi / 2) if angles == "random" else 0.0
+        if angles == "report":
+            v[f"beta{i}"] = 2 * np.pi * (i - 1) / n
+        if angles == "tetrahedral":
+            assert n == 4
+            v[f"beta{i}"] = 2 * np.pi * (i - 1) / 3
+            v[f"gamma{i}"] = TETRAHEDRON_ELEVATION if i < 4 else np.pi / 2
         v[f"J{i}"] = big_j = rng.uniform(0.5, 3.0)
         # b² < J by Cauchy–Schwarz (tighter still with Σ m f = 0 and positive masses).
         v[f"b{i}"] = b = np.sqrt(big_j) * rng.uniform(0.1, 0.5)
@@ -353,8 +371,9 @@ def test_particle_sets_reproduce_the_modal_integrals():
 def _check_agreement(n: int, hub: str, seed: int, draws: int):
     rng = np.random.default_rng(seed)
     worst = (0.0, 0.0)
+    kinds = ["report", "planar"] + (["tetrahedral"] if n == 4 else [])
     for k in range(draws):
-        values = random_values(n, rng, report_angles=(k == 0))
+        values = random_values(n, rng, kinds[k] if k < len(kinds) else "random")
         err_m, err_f = relative_differences(n, values, hub)
         worst = (max(worst[0], err_m), max(worst[1], err_f))
         assert err_m < TOL, f"mass matrix differs (draw {k}): {err_m:.3e}"
@@ -388,7 +407,7 @@ def test_each_force_matters_in_the_comparison():
         assert changed_k > 1e-3, off
 
 
-FAST_MUTATIONS = ("damping_sign", "no_hub_gravity")
+FAST_MUTATIONS = ("damping_sign", "no_hub_gravity", "w_along_z")
 
 
 @pytest.mark.parametrize(

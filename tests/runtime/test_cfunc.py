@@ -91,7 +91,12 @@ def test_cfunction_equals_the_casadi_call_at_random_states(form, compiled, pvec)
 def test_cfunction_shapes_sparsity_and_new_arrays(compiled, pvec):
     model = compiled["quaternion"]
     f, jac = compiled_function(model, "f"), compiled_function(model, "jac_f_x")
-    assert f.n_in == 4 and f.n_out == 1 and f.size_in == [19, 1, 46, 1] and f.shape_out == (19,)
+    assert (
+        f.n_in == 4
+        and f.n_out == 1
+        and f.size_in == [19, 1, len(model.parameters), 1]
+        and f.shape_out == (19,)
+    )
     assert jac.shape_out == (19, 19)
     nrow, ncol, pattern = jac.sparsity_out[0]
     sp = model["jac_f_x"].sparsity_out(0)

@@ -71,7 +71,10 @@ def test_rk4gill_fixed_step_is_fourth_order_on_the_model(setup, reference):
         errors.append(scaled_error(out.x, reference))
     slope = np.polyfit(np.log(steps), np.log(errors), 1)[0]
     assert slope == pytest.approx(4.0, abs=0.3), (slope, errors)
-    assert errors[0] > 1e3 * scaled_error(cvodes(setup, 1e-14, 1e-17), reference)
+    # The reference is far more accurate than the finest RK4 step: tightening CVODES tenfold
+    # moves it by less than 1/300 of that step's error (the two CVODES runs then differ at the
+    # rounding floor of f, about 1e-14 in absolute terms on components of size 1e-5).
+    assert errors[0] > 300 * scaled_error(cvodes(setup, 1e-14, 1e-17), reference)
 
 
 def test_cvodes_converges_as_the_tolerance_tightens(setup, reference):

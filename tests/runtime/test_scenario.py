@@ -89,6 +89,7 @@ def test_defaults_filled(tmp_path):
     b = s["booms"][1]
     assert b == dict(
         angle_deg=120.0,
+        elevation_deg=0.0,
         length_m=25.0,
         root_radius_m=0.0,
         mass_per_length_kg_m=0.04,

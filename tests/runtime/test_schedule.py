@@ -54,7 +54,7 @@ def probe_instants(sched: SunlitSchedule, rng) -> np.ndarray:
         ("case1", ["run.orbits=3"]),
         ("case2a", ["run.orbits=3"]),
         ("case2b", ["run.orbits=2.5"]),
-        ("fourboom", ["run.duration_s=10000"]),
+        ("square", ["run.duration_s=10000"]),
     ],
 )
 def test_nu_is_the_brute_force_any_interval(name, overrides):

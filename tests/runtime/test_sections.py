@@ -88,7 +88,7 @@ def all_sections(sc: Scenario):
 
 def test_the_shipped_scenarios_are_the_ones_tested():
     assert SHIPPED == lzeebe.shipped_scenarios()
-    assert {"case1", "case2a", "case2b", "fourboom"} <= set(SHIPPED)
+    assert {"case1", "case2a", "case2b", "square", "tetrahedral"} <= set(SHIPPED)
 
 
 @pytest.mark.parametrize("name", SHIPPED)
@@ -104,7 +104,7 @@ def test_from_dict_to_dict_is_the_resolved_dict_in_its_key_order(name):
 @pytest.mark.parametrize("alternative", list(ALTERNATIVES))
 def test_round_trip_with_the_alternatives(name, alternative):
     overrides = list(ALTERNATIVES[alternative])
-    if name == "fourboom" and any("tip_deflection_m" in o for o in overrides):
+    if name in ("square", "tetrahedral") and any("tip_deflection_m" in o for o in overrides):
         tips8 = [*TIPS, 0.0, 0.01]
         overrides = [
             f"initial.tip_deflection_m={tips8}" if "tip_deflection_m" in o else o for o in overrides
