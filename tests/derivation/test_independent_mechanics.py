@@ -421,3 +421,53 @@ def test_comparison_has_teeth(mutation):
     err_m, err_f = relative_differences(3, values, "rigid", mutation)
     print(f"{mutation}: rel. diff mass {err_m:.2e}, forcing {err_f:.2e}")
     assert max(err_m, err_f) > 1e-4, (mutation, err_m, err_f)  # ≥ 10⁶ × TOL
+
+
+@pytest.mark.parametrize("angles", ["tetrahedral", "random"])
+def test_generated_f_of_a_non_planar_design_agrees_with_kane(angles):
+    """The shipped generated/booms4 f (quaternion form), evaluated on its state and parameter
+    vectors, against Kane's M⁻¹ forcing: [ℓ] from the generated ``dcm`` and the Sun line from
+    the runtime's ephemeris (Eqs. 2–12, 70–71), so that nothing of the derivation is used."""
+    import lzeebe
+    from lzeebe.runtime.ephemeris import (
+        OrbitGeometry,
+        orbit_to_inertial,
+        spacecraft_position,
+        sun_direction,
+    )
+
+    model = lzeebe.load_model(4, "quaternion")
+    layout = model.layout
+    rng = np.random.default_rng(23)
+    for _ in range(3):
+        v = random_values(4, rng, angles)
+        x = np.zeros(model.nx)
+        x[layout.p] = [v[f"p{k}"] for k in range(1, 9)]
+        x[layout.q] = [v[f"q{k}"] for k in range(1, 9)]
+        x[layout.omega] = [v["wx"], v["wy"], v["wz"]]
+        x[layout.attitude] = Rotation.random(random_state=rng).as_quat(scalar_first=True)
+        p = np.array([v[name] for name in model.parameters])
+        ell = np.array(model.call("dcm", x))  # columns: a, b, c in body components
+        geom = OrbitGeometry(
+            radius_m=7.1e6,
+            rate_rad_s=v["Omega"],
+            inclination_rad=v["incl"],
+            node_rad=v["lambda_N"],
+            latitude_argument0_rad=v["psi0"],
+            sun_longitude0_rad=v["lambda_E0"],
+            obliquity_rad=v["alpha"],
+            sun_rate_rad_s=v["n_E"],
+            earth_radius_m=6.4e6,
+        )
+        a = spacecraft_position(geom, v["t"])
+        a /= np.linalg.norm(a)
+        c = orbit_to_inertial(geom)[:, 2]  # the orbit normal
+        abc = np.array([a, np.cross(c, a), c])  # rows: a, b, c in inertial components
+        sun_body = ell @ (abc @ sun_direction(geom, v["t"]))
+        v.update({f"l{r + 1}{k + 1}": ell[r, k] for r in range(3) for k in range(3)})
+        v["s_bx"], v["s_by"], v["s_bz"] = sun_body
+        m_k, f_k = kane_numeric(4)(v)
+        expected = np.linalg.solve(m_k, f_k)
+        got = model.evaluator("f")(x, v["t"], p, v["nu"])[: len(expected)]
+        err = np.linalg.norm(got - expected) / np.linalg.norm(expected)
+        assert err < 1e-9, err
