@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from . import energy, forces, frames, lagrange
+from . import continuum, energy, forces, frames, gravity, lagrange
 from .booms import boom_tip_position
 from .symbols import ModelDescription
 
@@ -60,13 +60,15 @@ def derive(model: ModelDescription) -> Derivation:
     d["K"] = energy.elastic_momentum(s)
     d["Kstar"] = energy.elastic_momentum_matrix(s)
 
-    # Energies (21), (29)–(31), (39), (80)–(84).
+    # Energies (21), (29)–(31), (39), (80)–(84): T from the velocity field, V_G from the Earth's
+    # potential over the mass distribution, V_EL and F from the booms as continua.
+    a_symbols = continuum.axial_load_symbols(s)
     d["T"] = energy.kinetic_energy(s)
-    d["V_G"] = energy.gravity_potential(s, d["J"]) if model.gravity_gradient else sp.Integer(0)
-    d["V_EL"] = energy.elastic_potential(s, axial=model.axial_stiffening)
-    d["a_axial"] = [energy.axial_load_factor(s, bm) for bm in s.booms]
-    d["F"] = energy.rayleigh_dissipation(s) if model.damping else sp.Integer(0)
-    d["Q_D"] = energy.damping_forces(s, d["F"])
+    d["V_G"] = gravity.gravity_potential(s) if model.gravity_gradient else sp.Integer(0)
+    d["V_EL"] = continuum.elastic_potential(s, a_symbols, axial=model.axial_stiffening)
+    d["a_axial"] = [continuum.axial_load_factor(s, bm) for bm in s.booms]
+    d["F"] = continuum.rayleigh_dissipation(s) if model.damping else sp.Integer(0)
+    d["Q_D"] = continuum.damping_forces(s, d["F"])
 
     # Radiation (68), (73)–(76).
     n_q = len(s.q)
@@ -88,7 +90,7 @@ def derive(model: ModelDescription) -> Derivation:
     potential = d["V_G"] + d["V_EL"]
     res_q = lagrange.elastic_equations(s, d["T"], potential, d["Q_R"] + d["Q_D"])
     res_w = lagrange.rotational_equations(s, d["T"], d["N_G"] + d["N_R"])
-    axial = dict(zip(energy.axial_load_symbols(s), d["a_axial"], strict=True))
+    axial = dict(zip(a_symbols, d["a_axial"], strict=True))
     residuals = sp.Matrix.vstack(res_q, res_w).xreplace(axial)
     d["A_dyn"], x_dyn = lagrange.split_accelerations(s, residuals)
     d["Q_star"] = x_dyn[:n_q, :]
@@ -100,6 +102,6 @@ def derive(model: ModelDescription) -> Derivation:
     d["X"] = lagrange.forcing_X(s, x_dyn, d["theta_rates"])
 
     # The Jacobi integral (§9), with the conservative part of V (no axial-force term).
-    v_cons = d["V_G"] + energy.elastic_potential(s, axial=False)
+    v_cons = d["V_G"] + continuum.elastic_potential(s, a_symbols, axial=False)
     d["h"] = energy.jacobi_integral(s, d["T"], v_cons)
     return d

@@ -1,4 +1,6 @@
-"""Inertia, kinetic energy, potential energy and Rayleigh's function, Eqs. (15)–(39), (80)–(88).
+"""Inertia, elastic angular momentum, kinetic energy and the Jacobi integral, Eqs. (15)–(28),
+(37)–(38), (43), §9. The potential energies are in :mod:`.gravity` (V_G) and :mod:`.continuum`
+(V_EL, with Rayleigh's function).
 
 Each function takes the model's symbols (:class:`~lzeebe.derivation.symbols.ModelSymbols`) and
 returns SymPy objects. Vectors are body components; ω is the inertial angular velocity.
@@ -8,14 +10,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .booms import (
-    boom_axes,
-    boom_elastic_velocity,
-    boom_position,
-    integrate_over_boom,
-    integrate_over_booms,
-)
-from .frames import local_vertical
+from .booms import boom_elastic_velocity, boom_position, integrate_over_boom, integrate_over_booms
 
 
 def hub_inertia(s) -> sp.Matrix:
@@ -73,61 +68,6 @@ def kinetic_energy(s) -> sp.Expr:
 
     hub = (w.T * hub_inertia(s) * w)[0] / 2
     return hub + sum(integrate_over_boom(integrand(bm), bm) for bm in s.booms)
-
-
-def gravity_potential(s, inertia) -> sp.Expr:
-    """V_G = −(Ω²/2)(tr[J] − 3{ℓ_a}ᵀ[J]{ℓ_a}), Eq. (31) (a constant dropped).
-
-    {ℓ_a} is left as the first column of the direction-cosine symbols, Eq. (32), so that the
-    gravity torque can be taken as the derivative with respect to a rotation of the body. The
-    switch ε_G multiplies it (1 in the report).
-    """
-    la = local_vertical(s.dcm)
-    omega = s.glob("Omega")
-    return -s.glob("eps_G") * omega**2 / 2 * (inertia.trace() - 3 * (la.T * inertia * la)[0])
-
-
-def axial_load_factor(s, boom) -> sp.Expr:
-    """a_i = |ω|² − (ω·e_i)² + Ω²(3(ℓ_a·e_i)² − 1): axial load per unit mass per unit x, Eq. (39).
-
-    Centrifugal part |ω × e_i|² plus the gravity-gradient part of the axial load along e_i.
-    """
-    w = sp.Matrix(s.omega)
-    e, _, _ = boom_axes(boom)
-    la = local_vertical(s.dcm)
-    omega = s.glob("Omega")
-    return (w.T * w)[0] - (w.T * e)[0] ** 2 + omega**2 * (3 * (la.T * e)[0] ** 2 - 1)
-
-
-def axial_load_symbols(s) -> list[sp.Symbol]:
-    """Symbols a_i standing for the axial load factors while V is differentiated."""
-    return [sp.Symbol(f"a{bm.i}", real=True) for bm in s.booms]
-
-
-def elastic_potential(s, axial: bool = True) -> sp.Expr:
-    """V_EL = ½ Σ_i (k_i + ε_A a_i G_i)(q_{2i−1}² + q_{2i}²), Eqs. (30), (39).
-
-    Flexure ½∫EI(v''² + w''²)dx with (33) gives the k_i term; the axial force
-    P_i(x) = a_i[ρ_i(ℓ_i² − x²)/2 + M_iℓ_i] in ½∫P_i(v'² + w'²)dx gives the G_i term. As in
-    the report, a_i is held fixed when V is differentiated: it appears as the symbol ``a_i``
-    (:func:`axial_load_symbols`), to be replaced by :func:`axial_load_factor` afterwards.
-    """
-    eps = s.glob("eps_A") if axial else 0
-    a = axial_load_symbols(s)
-    return sum(
-        (bm.k + eps * ai * bm.G) * (bm.qv**2 + bm.qw**2) / 2
-        for bm, ai in zip(s.booms, a, strict=True)
-    )
-
-
-def rayleigh_dissipation(s) -> sp.Expr:
-    """F = ½ Σ_i C_i (q̇_{2i−1}² + q̇_{2i}²), Eqs. (80)–(84), with C_i of (88)."""
-    return sum(bm.C * (bm.pv**2 + bm.pw**2) / 2 for bm in s.booms)
-
-
-def damping_forces(s, rayleigh) -> sp.Matrix:
-    """Q_kD = −∂F/∂q̇_k, Eq. (84)."""
-    return sp.Matrix([-rayleigh.diff(pk) for pk in s.p])
 
 
 def jacobi_integral(s, kinetic, potential_conservative) -> sp.Expr:

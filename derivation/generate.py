@@ -21,35 +21,32 @@ import sympy as sp
 
 from lzeebe.manifest import GENERATED_DIR, MANIFEST_NAME, derivation_hash, dumps, sha256_file
 
-from .audit import audit_steps, render_markdown
+from .audit import audit_steps
+from .audit_render import render_markdown
 from .codegen import CORE, FUNCTION_DOCS, build_functions
 from .derive import derive
 from .symbols import ATTITUDE_FORMS, ModelDescription, parameter_doc
 
 MODELS = (ModelDescription(n_booms=3), ModelDescription(n_booms=4))
 
-STANDING_FINDINGS = [
-    "Eq. (38), K_x: the scan's boom-3 terms −q6 q̇5 − (√3 b3 − q5) q̇6 are not what Eq. (28) "
-    "integrates to; the derivation reaches the sheet's +q6 q̇5 − (√3 b3 + q5) q̇6, which also "
-    "follows from the three-fold symmetry (step '(38) scan' shows the difference).",
-    "Eq. (27): the scan shows a minus sign before the boom-3 integral of J_xy; integrating the "
-    "mass distribution gives the closed form (37) without it (step '(27)→(37)' matches (37)).",
-    "Eq. (48) is reached exactly as N_G = [ℓ̃_a]∂V_G/∂ℓ_a with the report's sign of the products "
-    "of inertia (J_xy = ∫xy dm enters [J] as −J_xy).",
-    "For this {K} the term [dK*/dt]{q̇} of Eq. (52) vanishes identically (step '(52)').",
-]
+
+def angles_line(model: ModelDescription) -> str:
+    """Where the audit shows and compares the forms."""
+    if model.n_booms == 3:
+        return (
+            "Both forms are shown, and compared, at the report's boom angles β = 0°, 120°, 240° "
+            "with every boom in the spacecraft plane (γ = 0), trigonometry simplified; steps "
+            "marked 'at every β, γ' also hold for any boom direction."
+        )
+    return (
+        "The report prints forms only for its three booms: the steps of this model are shown "
+        "for general boom angles β_i, γ_i, and compared where a form holds for any spacecraft."
+    )
 
 
 def audit_markdown(model: ModelDescription, d=None) -> str:
     d = d or derive(model)
-    steps = audit_steps(d)
-    findings = list(STANDING_FINDINGS) if model.n_booms == 3 else []
-    findings += [
-        f"{st.eq} {st.title}: {st.outcome}"
-        for st in steps
-        if st.outcome.startswith("differs") and not st.eq.endswith("scan")
-    ]
-    return render_markdown(model, steps, findings)
+    return render_markdown(model, audit_steps(d), angles_line(model))
 
 
 def audit_path(root: Path, model: ModelDescription) -> Path:

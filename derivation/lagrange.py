@@ -21,18 +21,31 @@ def time_derivative(expr, s):
     return sum(sp.diff(expr, a) * da for a, da in pairs)
 
 
-def elastic_equations(s, kinetic, potential, forces) -> sp.Matrix:
-    """d/dt(∂T/∂q̇_k) − ∂T/∂q_k + ∂V/∂q_k − Q_k = 0, Eqs. (40)–(41), as residuals.
+def elastic_terms(s, kinetic, potential, forces, k: int) -> dict:
+    """The parts of Lagrange's equation for q_k, Eqs. (40)–(41), with L = T − V::
 
-    T = T(ω, q, q̇): ω does not depend on q, so ∂T/∂q_k is taken at fixed ω.
+        d/dt(∂L/∂q̇_k) − ∂L/∂q_k − Q_k = 0
+
+    T = T(ω, q, q̇): ω does not depend on q, so ∂T/∂q_k is taken at fixed ω; V has no q̇.
     """
-    rows = []
-    for k, (qk, pk) in enumerate(zip(s.q, s.p, strict=True)):
-        momentum = sp.diff(kinetic, pk)
-        rows.append(
-            time_derivative(momentum, s) - sp.diff(kinetic, qk) + sp.diff(potential, qk) - forces[k]
-        )
-    return sp.Matrix(rows)
+    qk, pk = s.q[k], s.p[k]
+    momentum = sp.diff(kinetic, pk)
+    rate = time_derivative(momentum, s)
+    dl_dq = sp.diff(kinetic, qk) - sp.diff(potential, qk)
+    return {
+        "dL_dqdot": momentum,
+        "d_dt": rate,
+        "dL_dq": dl_dq,
+        "Q": forces[k],
+        "residual": rate - dl_dq - forces[k],
+    }
+
+
+def elastic_equations(s, kinetic, potential, forces) -> sp.Matrix:
+    """d/dt(∂T/∂q̇_k) − ∂T/∂q_k + ∂V/∂q_k − Q_k = 0 for every k, Eqs. (40)–(41), as residuals."""
+    return sp.Matrix(
+        [elastic_terms(s, kinetic, potential, forces, k)["residual"] for k in range(len(s.q))]
+    )
 
 
 def gravity_torque(s, gravity_potential) -> sp.Matrix:
@@ -47,12 +60,32 @@ def gravity_torque(s, gravity_potential) -> sp.Matrix:
     return skew(la) * grad
 
 
+def rotational_terms(s, kinetic, torque, j: int, momentum=None) -> dict:
+    """The parts of the quasi-coordinate equation for ω_j, Eq. (46)::
+
+        d/dt(∂T/∂ω_j) + ([ω̃] ∂T/∂ω)_j − N_j = 0
+
+    (T has no explicit attitude dependence, so no further term appears). ``momentum``: ∂T/∂ω
+    when already formed.
+    """
+    w = sp.Matrix(s.omega)
+    h = sp.Matrix([sp.diff(kinetic, wi) for wi in s.omega]) if momentum is None else momentum
+    rate = time_derivative(h[j], s)
+    gyro = (skew(w) * h)[j]
+    return {
+        "dT_domega": h[j],
+        "d_dt": rate,
+        "gyroscopic": gyro,
+        "N": torque[j],
+        "residual": rate + gyro - torque[j],
+    }
+
+
 def rotational_equations(s, kinetic, torque) -> sp.Matrix:
     """d/dt(∂T/∂ω) + [ω̃] ∂T/∂ω − {N} = 0, Eq. (46), as residuals (Lagrange's equations in
-    quasi-coordinates; T has no explicit attitude dependence, so no further term appears)."""
-    w = sp.Matrix(s.omega)
+    quasi-coordinates)."""
     h = sp.Matrix([sp.diff(kinetic, wi) for wi in s.omega])
-    return h.applyfunc(lambda e: time_derivative(e, s)) + skew(w) * h - torque
+    return sp.Matrix([rotational_terms(s, kinetic, torque, j, h)["residual"] for j in range(3)])
 
 
 def split_accelerations(s, residuals) -> tuple[sp.Matrix, sp.Matrix]:

@@ -81,6 +81,18 @@ def inertia_37(s) -> sp.Matrix:
     return sp.Matrix([[jxx, -jxy, -jxz], [-jxy, jyy, -jyz], [-jxz, -jyz, jzz]])
 
 
+def inertia_27_as_scanned(s) -> sp.Matrix:
+    """[J] with the scan's sign before the boom-3 integral of J_xy in Eq. (27): the boom-3 terms
+    of (37)'s J_xy, +(√3/4)J3 − ½b3 q5 − (√3/4)q5², taken with the opposite sign (the sheet's
+    Note)."""
+    j = inertia_37(s)
+    q5 = s.q[4]
+    boom3 = sp.sqrt(3) / 4 * s.booms[2].J - s.booms[2].b * q5 / 2 - sp.sqrt(3) / 4 * q5**2
+    jxy = -j[0, 1] - 2 * boom3
+    j[0, 1] = j[1, 0] = -jxy
+    return j
+
+
 def momentum_38(s) -> sp.Matrix:
     """{K} from Eq. (38) for β = 0°, 120°, 240° (boom-3 signs of Kx as corrected in the sheet)."""
     q1, q2, q3, q4, q5, q6 = s.q
@@ -115,6 +127,51 @@ def kinetic_21(s, inertia, momentum) -> sp.Expr:
     """T = ½{ω}ᵀ[J]{ω} + {ω}ᵀ{K} + ½Σq̇_k², Eq. (21)."""
     w = sp.Matrix(s.omega)
     return (w.T * inertia * w)[0] / 2 + (w.T * momentum)[0] + sum(pk**2 for pk in s.p) / 2
+
+
+def gravity_potential_31(s, inertia) -> sp.Expr:
+    """V_G = −(Ω²/2)(tr[J] − 3{ℓ_a}ᵀ[J]{ℓ_a}), Eq. (31), times the switch ε_G."""
+    la = s.dcm[:, 0]
+    om2 = s.glob("eps_G") * s.glob("Omega") ** 2
+    return -om2 / 2 * (inertia.trace() - 3 * (la.T * inertia * la)[0])
+
+
+def generic_inertia() -> sp.Matrix:
+    """A body's inertia with the report's products J_xy = ∫xy dm (Eq. 37): [[Jxx, −Jxy, …], …]."""
+    jxx, jyy, jzz, jxy, jxz, jyz = sp.symbols("J_xx J_yy J_zz J_xy J_xz J_yz", real=True)
+    return sp.Matrix([[jxx, -jxy, -jxz], [-jxy, jyy, -jyz], [-jxz, -jyz, jzz]])
+
+
+def axial_load_39(s, boom, e) -> sp.Expr:
+    """a_i = |ω|² − (ω·e_i)² + Ω²(3(ℓ_a·e_i)² − 1), Eq. (39) (the sheet's form), e = e_i."""
+    w = sp.Matrix(s.omega)
+    la = s.dcm[:, 0]
+    om2 = s.glob("Omega") ** 2
+    return (w.T * w)[0] - (w.T * e)[0] ** 2 + om2 * (3 * (la.T * e)[0] ** 2 - 1)
+
+
+def axial_force_39(x, a, rho, tip_mass, ell) -> sp.Expr:
+    """P_i(x) = a_i [ρ_i(ℓ_i² − x²)/2 + M_i ℓ_i], Eq. (39)."""
+    return a * (rho * (ell**2 - x**2) / 2 + tip_mass * ell)
+
+
+def elastic_potential_39(s, a_symbols) -> sp.Expr:
+    """V_EL = ½ Σ_i (k_i + a_i G_i)(q_{2i−1}² + q_{2i}²), Eq. (39), the axial term times ε_A."""
+    eps = s.glob("eps_A")
+    return sum(
+        (bm.k + eps * a * bm.G) * (bm.qv**2 + bm.qw**2) / 2
+        for bm, a in zip(s.booms, a_symbols, strict=True)
+    )
+
+
+def rayleigh_80(s) -> sp.Expr:
+    """F = ½ Σ_i C_i (q̇_{2i−1}² + q̇_{2i}²), Eqs. (80)–(84)."""
+    return sum(bm.C * (bm.pv**2 + bm.pw**2) / 2 for bm in s.booms)
+
+
+def modal_damping_88(zeta, omega, tip_mass, phi_tip) -> sp.Expr:
+    """C_i = 2 ζ_i ω_i [1 − M_i φ_i²(ℓ_i)], Eq. (88)."""
+    return 2 * zeta * omega * (1 - tip_mass * phi_tip**2)
 
 
 def gravity_torque_48(s, inertia) -> sp.Matrix:

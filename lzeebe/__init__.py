@@ -71,6 +71,7 @@ __all__ = [
     "Spacecraft",
     "StateLayout",
     "SunlitSchedule",
+    "audit",
     "boom_mode",
     "derive",
     "euler_from_dcm",
@@ -103,3 +104,18 @@ def derive(n_booms: int = 3, **effects):
     from lzeebe.derivation.symbols import ModelDescription
 
     return derive_model(ModelDescription(n_booms=n_booms, **effects))
+
+
+def audit(n_booms: int = 3):
+    """The derivation's audit: every step, in the report's order, as a list of ``AuditStep``
+    (``eq``, ``title``, ``kind`` — "compared", "consistency", "derived" or "input" —,
+    ``derived`` and ``report`` as shown, at the report's boom angles for three booms,
+    ``difference`` and the computed ``outcome``). Derives the equations first (SymPy).
+
+    >>> steps = lzeebe.audit(3)
+    >>> [(st.eq, st.outcome) for st in steps if st.eq == "(27)→(37)"]
+    [('(27)→(37)', 'matches')]
+    """
+    from lzeebe.derivation.audit import audit_steps
+
+    return audit_steps(derive(n_booms))

@@ -1,9 +1,10 @@
-"""The ``lzeebe`` command: derive, simulate, linearize. It parses the command line and calls the
-public API (``lzeebe.load_scenario``, ``lzeebe.simulate``, ``lzeebe.linearize``); a user's
-mistake is one message on stderr and exit status 2, never a traceback.
+"""The ``lzeebe`` command: derive, audit, simulate, linearize. It parses the command line and
+calls the public API (``lzeebe.load_scenario``, ``lzeebe.simulate``, ``lzeebe.linearize``,
+``lzeebe.audit``); a user's mistake is one message on stderr and exit status 2, never a
+traceback.
 
 ``simulate`` and ``linearize`` run on what generated/ holds and never import SymPy; ``derive``
-loads the derivation only when asked.
+and ``audit`` load the derivation only when asked.
 """
 
 from __future__ import annotations
@@ -52,6 +53,45 @@ def _derive(args) -> int:
         models = tuple({m.n_booms: m for m in models}.values())
     files = generate.regenerate(GENERATED_DIR, models)
     print(f"wrote {len(files)} files under {GENERATED_DIR}")
+    return 0
+
+
+def _audit(args) -> int:
+    import lzeebe
+    from lzeebe.derivation.audit import counts, select
+    from lzeebe.derivation.audit_render import KIND_TEXT, render_text
+
+    if not args.list and not args.equation:
+        print("lzeebe audit: give an equation number (lzeebe audit 37) or --list", file=sys.stderr)
+        return 2
+    if args.booms < 1:
+        print(f"lzeebe audit: --booms {args.booms}: expected a whole number ≥ 1", file=sys.stderr)
+        return 2
+    steps = lzeebe.audit(args.booms)
+    numbered = list(enumerate(steps, 1))
+    if args.list:
+        for k, st in numbered:
+            print(
+                f"{k:3d}  {st.eq:<22} {st.outcome:<12} {KIND_TEXT[st.kind].split(' (')[0]:<25} "
+                f"{st.title}"
+            )
+        n = counts(steps)
+        print(
+            f"\n{n['compared']} compared ({n['compared_matching']} match), {n['consistency']} "
+            f"consistency checks ({n['consistency_matching']} hold), {n['derived']} derived, "
+            f"{n['input']} model inputs"
+        )
+        return 0
+    chosen = select(steps, args.equation)
+    if not chosen:
+        print(
+            f"lzeebe audit: no step is about equation {args.equation!r}; "
+            "`lzeebe audit --list` lists them",
+            file=sys.stderr,
+        )
+        return 2
+    index = {id(st): k for k, st in numbered}
+    print("\n\n".join(render_text(index[id(st)], st) for st in chosen))
     return 0
 
 
@@ -173,6 +213,15 @@ def build_parser() -> argparse.ArgumentParser:
         help="also generate the model for N booms (generated/boomsN)",
     )
     d.set_defaults(func=_derive)
+    au = sub.add_parser(
+        "audit", help="one step of the derivation beside the report's form, in the terminal"
+    )
+    au.add_argument(
+        "equation", nargs="?", help="the report's equation number (37, 48, …) or a label word"
+    )
+    au.add_argument("--list", action="store_true", help="list every step and its outcome")
+    au.add_argument("--booms", type=int, default=3, help="the model's boom count (default 3)")
+    au.set_defaults(func=_audit)
     scenario_help = "scenario TOML file, or the name of a shipped one (case1, case2a, case2b, …)"
     s = sub.add_parser("simulate", help="integrate a scenario")
     s.add_argument("scenario", help=scenario_help)

@@ -5,22 +5,23 @@ import pytest
 import sympy as sp
 
 from lzeebe.derivation import frames, report_forms
-from lzeebe.derivation.audit import audit_steps, difference, is_zero
+from lzeebe.derivation.audit import audit_steps
+from lzeebe.derivation.audit_step import difference, is_zero
 from lzeebe.derivation.forces import balloon_forces
 from lzeebe.runtime.modes import boom_mode
 
 
 def test_inertia_equals_eq37_for_report_angles(d3):
     s = d3.symbols
-    diff = difference(d3["J"], report_forms.inertia_37(s), report_forms.report_angles(s))
-    assert is_zero(diff)
+    at = report_forms.report_angles(s)
+    assert is_zero(difference(d3["J"].xreplace(at), report_forms.inertia_37(s)))
 
 
 def test_elastic_momentum_equals_eq38_and_not_the_scan(d3):
     s = d3.symbols
-    beta = report_forms.report_angles(s)
-    assert is_zero(difference(d3["K"], report_forms.momentum_38(s), beta))
-    scan = difference(d3["K"], report_forms.momentum_38_as_scanned(s), beta)
+    at = report_forms.report_angles(s)
+    assert is_zero(difference(d3["K"].xreplace(at), report_forms.momentum_38(s)))
+    scan = difference(d3["K"].xreplace(at), report_forms.momentum_38_as_scanned(s))
     assert not is_zero(scan)  # the scan's boom-3 signs of K_x are not what (28) integrates to
 
 
@@ -42,8 +43,8 @@ def test_gravity_torque_from_potential_equals_eq48(d3):
 def test_radiation_forces_equal_eq74_and_eq76(d3):
     s = d3.symbols
     fb = balloon_forces(s)
-    beta = report_forms.report_angles(s)
-    assert is_zero(difference(d3["Q_R"], report_forms.radiation_forces_74(s, fb), beta))
+    at = report_forms.report_angles(s)
+    assert is_zero(difference(d3["Q_R"].xreplace(at), report_forms.radiation_forces_74(s, fb)))
     assert is_zero(difference(d3["N_R"], report_forms.radiation_torque_76(d3["tips"], fb)))
 
 
@@ -91,9 +92,9 @@ def test_quaternion_rates_match_dcm_rate():
 
 def test_audit_every_closed_form_matches(d3):
     steps = audit_steps(d3)
-    compared = [st for st in steps if st.outcome != "derived"]
-    assert len(compared) >= 20
-    bad = [st for st in compared if not st.matches and st.eq != "(38) scan"]
+    checked = [st for st in steps if st.kind in ("compared", "consistency")]
+    assert len(checked) >= 35
+    bad = [st.eq for st in checked if not st.matches and not st.eq.endswith("scan")]
     assert bad == []
 
 

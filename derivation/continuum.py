@@ -1,0 +1,190 @@
+"""A boom as a continuum, and its modal integrals, Eqs. (30), (33)–(36), (39), (80)–(88).
+
+Boom i runs from its root at x = x0_i to its tip at x = ℓ_i (distances from C), with mass per
+length ρ_i, bending stiffness EI_i, a balloon of mass M_i at the tip and a distributed damping
+c_i(x). Its displacement is one mode shape φ_i(x) times the modal coordinates (33)::
+
+    v_i(x, t) = φ_i(x) q_{2i−1}(t),    w_i(x, t) = φ_i(x) q_{2i}(t)
+
+Here φ_i is an undefined function of x, so an energy integral over the boom is formed as the
+report writes it (an integral of EI v''², P v'², c v̇², …) and then, after the modal
+coordinates are taken out of it, reduced to the modal integrals it contains — by their
+definitions (:data:`MODAL_INTEGRALS`), not by typing in the result.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+X = sp.Symbol("x", real=True)  # distance from C along the boom
+
+
+@dataclass(frozen=True)
+class BoomContinuum:
+    """The continuum symbols of boom i: they are collapsed into modal integrals and never reach
+    the equations of motion."""
+
+    i: int
+    rho: sp.Symbol  # mass per length ρ_i [kg/m]
+    EI: sp.Symbol  # bending stiffness [N m²]
+    M: sp.Symbol  # balloon (tip) mass M_i [kg]
+    x0: sp.Symbol  # root distance from C [m]
+    zeta: sp.Symbol  # damping factor ζ_i of the distributed damping, Eq. (85)
+    omega: sp.Symbol  # the mode's natural frequency ω_i [rad/s]
+    phi: sp.Function  # the mode shape φ_i, an undefined function of x
+    damping: sp.Function  # the distributed damping c_i(x) [kg/(m s)]
+
+
+def boom_continuum(boom) -> BoomContinuum:
+    """The continuum symbols of a boom (``BoomSymbols``)."""
+    i = boom.i
+    r = {"real": True}
+    return BoomContinuum(
+        i=i,
+        rho=sp.Symbol(f"rho{i}", positive=True),
+        EI=sp.Symbol(f"EI{i}", positive=True),
+        M=sp.Symbol(f"M{i}", nonnegative=True),
+        x0=sp.Symbol(f"x0_{i}", nonnegative=True),
+        zeta=sp.Symbol(f"zeta{i}", nonnegative=True),
+        omega=sp.Symbol(f"omega{i}", positive=True),
+        phi=sp.Function(f"varphi{i}", **r),
+        damping=sp.Function(f"c{i}", **r),
+    )
+
+
+def modal_integrals(boom) -> dict:
+    """The modal integrals of boom i by their definitions: integrand over x0 ≤ x ≤ ℓ → symbol.
+
+    ∫ EI φ''² dx = k_i (39),  ∫ [ρ(ℓ² − x²)/2 + Mℓ] φ'² dx = G_i (39),  ∫ c φ² dx = C_i (84).
+    """
+    c = boom_continuum(boom)
+    phi = c.phi(X)
+    ell = boom.ltip
+    return {
+        sp.expand(c.EI * phi.diff(X, 2) ** 2): boom.k,
+        sp.expand((c.rho * (ell**2 - X**2) / 2 + c.M * ell) * phi.diff(X) ** 2): boom.G,
+        sp.expand(c.damping(X) * phi**2): boom.C,
+    }
+
+
+def normalization_integral(boom) -> dict:
+    """∫ ρ φ² dx = 1 − M φ(ℓ)², from the normalization ∫ φ² dm = 1 of Eq. (34)
+    (dm = [ρ + M δ(x − ℓ)] dx)."""
+    c = boom_continuum(boom)
+    return {sp.expand(c.rho * c.phi(X) ** 2): 1 - c.M * boom.phi**2}
+
+
+def reduce_to_modal(integrand, boom, coordinates, table=None):
+    """∫_{x0}^{ℓ} integrand dx, with the modal coordinates taken out and each remaining integral
+    replaced by its modal integral from ``table`` (default :func:`modal_integrals`).
+
+    The integrand is a polynomial in ``coordinates`` (q's, q̇'s, a_i); each coefficient must be a
+    factor free of x times one of the table's integrands.
+    """
+    table = modal_integrals(boom) if table is None else table
+    expr = sp.expand(integrand)
+    terms = sp.Poly(expr, *coordinates).terms() if coordinates else [((), expr)]
+    total = sp.Integer(0)
+    for monom, coeff in terms:
+        matches = []
+        for key, value in table.items():
+            ratio = sp.cancel(coeff / key)
+            if not ratio.has(X):
+                matches.append(ratio * value)
+        if len(matches) != 1:
+            raise ValueError(f"boom {boom.i}: ∫ {coeff} dx is not one modal integral of the model")
+        term = matches[0]
+        for var, power in zip(coordinates, monom, strict=True):
+            term *= var**power
+        total += term
+    return total
+
+
+def axial_load_factor(s, boom) -> sp.Expr:
+    """a_i: the axial load per unit mass per unit x of boom i, derived, Eq. (39) (its Ref. 3).
+
+    The acceleration of the boom point x ê along ê, in the body::
+
+        [−ω × (ω × x ê) + Ω² (3 (ℓ_a·x ê) ℓ_a − x ê)]·ê = x a
+
+    (centrifugal, plus the tidal acceleration of the gravity gradient) is formed with a generic
+    direction ê = (E1, E2, E3) and found to be x[(ω·ω)(ê·ê) − (ω·ê)² + Ω²(3(ℓ_a·ê)² − ê·ê)];
+    then ê = e_i, a unit vector (step '(22) check'), so ê·ê = 1.
+    """
+    from .booms import boom_axes
+    from .frames import local_vertical
+
+    def dot(u, v):
+        return (u.T * v)[0]
+
+    w = sp.Matrix(s.omega)
+    la = local_vertical(s.dcm)
+    omega = s.glob("Omega")
+    eh = sp.Matrix(sp.symbols("E1:4", real=True))
+    r = X * eh
+    accel = -w.cross(w.cross(r)) + omega**2 * (3 * dot(la, r) * la - r)
+    unit = sp.Symbol("e_dot_e")
+    grouped = dot(w, w) * unit - dot(w, eh) ** 2 + omega**2 * (3 * dot(la, eh) ** 2 - unit)
+    if sp.expand(grouped.subs(unit, dot(eh, eh)) * X - dot(accel, eh)) != 0:
+        raise AssertionError("the axial acceleration is not x[(ω·ω)(ê·ê) − (ω·ê)² + Ω²(…)]")
+    e, _, _ = boom_axes(boom)
+    return grouped.subs(unit, 1).xreplace(dict(zip(eh, e, strict=True)))
+
+
+def axial_force(s, boom, a) -> sp.Expr:
+    """P_i(x) = ∫_x^ℓ ρ a ξ dξ + M a ℓ: the tension at x carries the boom outboard of x and the
+    balloon, each pulled with a per unit mass per unit distance from C, Eq. (39)."""
+    c = boom_continuum(boom)
+    xi = sp.Symbol("xi", real=True)
+    return sp.integrate(c.rho * a * xi, (xi, X, boom.ltip)) + c.M * a * boom.ltip
+
+
+def elastic_potential(s, a_symbols, axial: bool = True) -> sp.Expr:
+    """V_EL = ½ Σ_i ∫ [P_i (v_i'² + w_i'²) + EI_i (v_i''² + w_i''²)] dx, Eq. (30), with (33).
+
+    P_i uses the axial load factor as the symbol ``a_i`` (held fixed when V is differentiated, as
+    in the report); ε_A multiplies the axial-force term. The result is in the modal integrals
+    k_i and G_i: ½ Σ (k_i + ε_A a_i G_i)(q_{2i−1}² + q_{2i}²) is what the sheet prints (39).
+    """
+    eps = s.glob("eps_A") if axial else 0
+    total = sp.Integer(0)
+    for bm, a in zip(s.booms, a_symbols, strict=True):
+        c = boom_continuum(bm)
+        phi = c.phi(X)
+        v, w = phi * bm.qv, phi * bm.qw
+        p_x = axial_force(s, bm, a)
+        bending = c.EI * (v.diff(X, 2) ** 2 + w.diff(X, 2) ** 2) / 2
+        stretching = eps * p_x * (v.diff(X) ** 2 + w.diff(X) ** 2) / 2
+        total += reduce_to_modal(bending + stretching, bm, [bm.qv, bm.qw, a])
+    return total
+
+
+def axial_load_symbols(s) -> list[sp.Symbol]:
+    """Symbols a_i standing for the axial load factors while V is differentiated."""
+    return [sp.Symbol(f"a{bm.i}", real=True) for bm in s.booms]
+
+
+def rayleigh_dissipation(s) -> sp.Expr:
+    """F = ½ Σ_i ∫ c_i(x) (v̇_i² + ẇ_i²) dx over the boom (the balloon is not damped), Eqs.
+    (80)–(84); with (33) it is ½ Σ C_i (q̇_{2i−1}² + q̇_{2i}²), C_i = ∫ c_i φ_i² dx."""
+    total = sp.Integer(0)
+    for bm in s.booms:
+        c = boom_continuum(bm)
+        phi = c.phi(X)
+        integrand = c.damping(X) * ((phi * bm.pv) ** 2 + (phi * bm.pw) ** 2) / 2
+        total += reduce_to_modal(integrand, bm, [bm.pv, bm.pw])
+    return total
+
+
+def modal_damping(boom) -> sp.Expr:
+    """C_i = ∫ c_i φ_i² dx with c_i = 2 ζ_i ω_i ρ_i (85): 2ζ_iω_i(1 − M_iφ_i(ℓ_i)²), Eq. (88)."""
+    c = boom_continuum(boom)
+    integrand = 2 * c.zeta * c.omega * c.rho * c.phi(X) ** 2
+    return reduce_to_modal(integrand, boom, [], normalization_integral(boom))
+
+
+def damping_forces(s, rayleigh) -> sp.Matrix:
+    """Q_kD = −∂F/∂q̇_k, Eq. (84)."""
+    return sp.Matrix([-rayleigh.diff(pk) for pk in s.p])
