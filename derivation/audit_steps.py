@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from . import continuum, frames, lagrange, report_forms
+from . import continuum, forces, frames, lagrange, report_forms
 from .audit_step import compared, consistency, derived, model_input
 from .booms import PHI, X_ALONG, boom_axes, boom_position
 from .forces import balloon_forces
@@ -298,30 +298,44 @@ def force_steps(d, at) -> list:
             report_forms.force_magnitude_68(s.glob("I_c"), r, crd),
         ),
         derived("(71)", "{s_b} = [L]ŝ, the Sun → Earth line in body axes", d["sun_body"]),
-        derived("(73)", "δW = Σ F_i·(δφ × R_i + δu_i(ℓ_i))", d["delta_W"], at),
     ]
+    generic = forces.tip_force_symbols(s)
+    work = forces.radiation_virtual_work(s, generic)
+    out.append(derived("(73)", "δW = Σ F_i·(δφ × R_i + δu_i(ℓ_i))", work, at))
+    q_generic = forces.radiation_generalized_forces(s, work)
+    n_generic = forces.radiation_torque(s, work)
+    actual = {
+        c: v for f, fb_i in zip(generic, fb, strict=True) for c, v in zip(f, fb_i, strict=True)
+    }
     if at:
         out.append(
             compared(
                 "(74)",
-                "Q_R = ∂δW/∂δq",
-                d["Q_R"],
-                report_forms.radiation_forces_74(s, fb),
+                "Q_R = ∂δW/∂δq, with the tip forces F_i = (F_ix, F_iy, F_iz)",
+                q_generic,
+                report_forms.radiation_forces_74(s, generic),
                 at,
-                note="F_i = ν|F_i|{s_b}: the components F_ix, F_iy, F_iz are those of {s_b}.",
             )
         )
     else:
-        out.append(derived("(74)", "Q_R = ∂δW/∂δq", d["Q_R"]))
-    out.append(
+        out.append(derived("(74)", "Q_R = ∂δW/∂δq", q_generic))
+    out += [
         consistency(
             "(75)–(76)",
             "N_R = ∂δW/∂δφ against Σ R_i × F_i (the triple product)",
-            d["N_R"],
-            report_forms.radiation_torque_76(d["tips"], fb),
+            n_generic,
+            report_forms.radiation_torque_76(d["tips"], generic),
             at,
-        )
-    )
+        ),
+        consistency(
+            "(68)–(74)",
+            "Q_R and N_R of the equations: the above with F_i = ν|F_i|{s_b}",
+            sp.Matrix.vstack(d["Q_R"], d["N_R"]),
+            sp.Matrix.vstack(q_generic, n_generic).xreplace(actual),
+            at,
+            note="{s_b} = [L]ŝ (71): every balloon is pushed along the Sun → Earth line.",
+        ),
+    ]
     return out
 
 

@@ -63,8 +63,9 @@ def virtual_symbols(s):
     return dq, dphi
 
 
-def radiation_virtual_work(s) -> sp.Expr:
-    """δW = Σ_i F_i · δR_i, Eq. (73), with R_i the tip position (72).
+def radiation_virtual_work(s, forces=None) -> sp.Expr:
+    """δW = Σ_i F_i · δR_i, Eq. (73), with R_i the tip position (72); ``forces``: the tip forces
+    F_i in body components (default :func:`balloon_forces`).
 
     A virtual displacement of the tip is δR_i = δφ × R_i + δu_i(ℓ_i) (rotation of the body plus
     elastic displacement), δu_i(ℓ_i) = φ_i(ℓ_i)(δq_{2i−1} n_i + δq_{2i} w_i).
@@ -72,12 +73,18 @@ def radiation_virtual_work(s) -> sp.Expr:
     dq, dphi = virtual_symbols(s)
     dphi = sp.Matrix(dphi)
     work = sp.Integer(0)
-    for bm, f in zip(s.booms, balloon_forces(s), strict=True):
+    forces = balloon_forces(s) if forces is None else forces
+    for bm, f in zip(s.booms, forces, strict=True):
         _, n, w = boom_axes(bm)
         tip = boom_tip_position(bm)
         du = bm.phi * (dq[2 * bm.i - 2] * n + dq[2 * bm.i - 1] * w)
         work += (f.T * (dphi.cross(tip) + du))[0]
     return work
+
+
+def tip_force_symbols(s) -> list[sp.Matrix]:
+    """F_i = (F_ix, F_iy, F_iz) as symbols: the tip forces as the report writes (74)."""
+    return [sp.Matrix(sp.symbols(f"F_{bm.i}x F_{bm.i}y F_{bm.i}z", real=True)) for bm in s.booms]
 
 
 def radiation_generalized_forces(s, work) -> sp.Matrix:

@@ -35,7 +35,7 @@ def test_kinds_are_counted_apart_and_inputs_say_why(steps):
     n = counts(steps)
     assert n["compared"] >= 25 and n["consistency"] >= 8 and n["input"] >= 4
     assert n["consistency_matching"] == n["consistency"]
-    near_identities = {"(32)", "(56)", "(75)–(76)", "(84)"}
+    near_identities = {"(32)", "(56)", "(75)–(76)", "(84)", "(68)–(74)"}
     assert near_identities <= {st.eq for st in steps if st.kind == "consistency"}
     for st in steps:
         if st.kind == "input":
@@ -83,8 +83,8 @@ MUTATIONS = {
     "V_EL": (lambda v, s: 2 * v, groups.energy_steps, "(30), (39)"),
     "a_axial": (lambda v, s: [v[0] + s.omega[2] ** 2, *v[1:]], groups.energy_steps, "(39)"),
     "F": (lambda v, s: 2 * v, groups.energy_steps, "(80)–(84)"),
-    "Q_R": (lambda v, s: 2 * v, groups.force_steps, "(74)"),
-    "N_R": (lambda v, s: -v, groups.force_steps, "(75)–(76)"),
+    "Q_R": (lambda v, s: 2 * v, groups.force_steps, "(68)–(74)"),
+    "N_R": (lambda v, s: -v, groups.force_steps, "(68)–(74)"),
 }
 
 
