@@ -37,7 +37,7 @@ print(json.dumps({"import": t1 - t0, "call": time.perf_counter() - t1}))
 
 ITEMS = {
     "derive3": ("lzeebe.derive(3)", 60),
-    "derive4": ("lzeebe.derive(4)", 120),
+    "derive4": ("lzeebe.derive(4)", 60),
     "check": ("lzeebe derive --check: all of generated/", None),
 }
 

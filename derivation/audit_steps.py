@@ -239,7 +239,7 @@ def energy_steps(d, at) -> list:
         compared(
             "(39)",
             "P_1(x) = ∫_x^ℓ ρ a ξ dξ + M a ℓ: the axial force",
-            continuum.axial_force(s, bm, a_syms[0]),
+            continuum.axial_force(bm, a_syms[0]),
             report_forms.axial_force_39(continuum.X, a_syms[0], c1.rho, c1.M, bm.ltip),
         ),
         compared(

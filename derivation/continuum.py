@@ -18,6 +18,9 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from .booms import boom_axes
+from .frames import local_vertical
+
 X = sp.Symbol("x", real=True)  # distance from C along the boom
 
 
@@ -113,9 +116,6 @@ def axial_load_factor(s, boom) -> sp.Expr:
     direction ê = (E1, E2, E3) and found to be x[(ω·ω)(ê·ê) − (ω·ê)² + Ω²(3(ℓ_a·ê)² − ê·ê)];
     then ê = e_i, a unit vector (step '(22) check'), so ê·ê = 1.
     """
-    from .booms import boom_axes
-    from .frames import local_vertical
-
     def dot(u, v):
         return (u.T * v)[0]
 
@@ -133,7 +133,7 @@ def axial_load_factor(s, boom) -> sp.Expr:
     return grouped.subs(unit, 1).xreplace(dict(zip(eh, e, strict=True)))
 
 
-def axial_force(s, boom, a) -> sp.Expr:
+def axial_force(boom, a) -> sp.Expr:
     """P_i(x) = ∫_x^ℓ ρ a ξ dξ + M a ℓ: the tension at x carries the boom outboard of x and the
     balloon, each pulled with a per unit mass per unit distance from C, Eq. (39)."""
     c = boom_continuum(boom)
@@ -154,7 +154,7 @@ def elastic_potential(s, a_symbols, axial: bool = True) -> sp.Expr:
         c = boom_continuum(bm)
         phi = c.phi(X)
         v, w = phi * bm.qv, phi * bm.qw
-        p_x = axial_force(s, bm, a)
+        p_x = axial_force(bm, a)
         bending = c.EI * (v.diff(X, 2) ** 2 + w.diff(X, 2) ** 2) / 2
         stretching = eps * p_x * (v.diff(X) ** 2 + w.diff(X) ** 2) / 2
         total += reduce_to_modal(bending + stretching, bm, [bm.qv, bm.qw, a])
