@@ -1,10 +1,11 @@
 """``lzeebe linearize``: small motion about the planar gravity-gradient equilibrium.
 
 The equilibrium (equations.md §9) is θ = 0, ω = Ωℓ_c = (0, 0, Ω), p = q̇ = 0 with the booms at
-their static deflection. It is found by a Newton-type (Levenberg–Marquardt) solve of the full
-f(x) = 0 of the generated Euler-form model (non-singular at θ = 0), started at the rigid
-equilibrium (q = 0) and using the generated ∂f/∂x; the Jacobian can be singular (pitch is
-neutral for equal booms), hence a damped least-squares step. The motion is then the
+their static deflection. It is found by a Newton-type solve (Levenberg–Marquardt, or a
+minimum-norm Gauss–Newton where that wanders) of the full f(x) = 0 of the generated Euler-form
+model (non-singular at θ = 0), started at the rigid equilibrium (q = 0) and using the generated
+∂f/∂x; the Jacobian can be singular (pitch is neutral for equal booms), hence least-squares
+steps. The motion is then the
 eigen-decomposition of that ∂f/∂x.
 
 Evaluated with the radiation force off (ν = 0) at t = 0: radiation is time dependent and
@@ -31,7 +32,7 @@ from types import MappingProxyType
 import numpy as np
 from scipy import optimize
 
-from .loader import load_model
+from .loader import ModelError, load_model
 from .sections import Scenario
 from .spacecraft import Spacecraft
 
@@ -51,19 +52,48 @@ NOTE = (
 )
 
 
-def equilibrium(f, jac, x0, max_iter: int = 100):
-    """Newton-type solve of f(x) = 0 from x0 with the generated Jacobian (SciPy's
-    Levenberg–Marquardt, MINPACK's lmder: Gauss–Newton steps, damped only where needed, so a
-    singular ∂f/∂x — the neutral pitch of equal booms — does no harm).
-    Returns (x, residual norm, Jacobian evaluations)."""
+CONVERGED = 1e-10  # an equilibrium: |f| at most this fraction of |f| at the rigid start
+
+
+def equilibrium(f, jac, x0, max_iter: int = 100, angles=None):
+    """Newton-type solve of f(x) = 0 from x0 with the generated Jacobian.
+
+    First SciPy's Levenberg–Marquardt (MINPACK's lmder: Gauss–Newton steps, damped only where
+    needed). Where the equilibrium is not isolated — a neutral direction, such as the pitch of
+    a body with I_x = I_y whose booms are not along the axes — its steps can run far along that
+    direction; when it has not converged (|f| above CONVERGED × |f(x0)|) or has left
+    (−π, π] in one of ``angles`` (a slice of x), a minimum-norm Gauss–Newton iteration (NumPy's
+    least squares: no step along a null direction) is run from x0 instead.
+
+    Returns (x, residual norm, Jacobian evaluations, method); raises ModelError when neither
+    converges.
+    """
+    x0 = np.asarray(x0, dtype=float)
+    target = CONVERGED * max(float(np.linalg.norm(f(x0))), 1e-300)
+
+    def acceptable(x, resid):
+        inside = angles is None or np.all(np.abs(x[angles]) <= math.pi)
+        return resid <= target and inside
+
     sol = optimize.root(
-        f,
-        np.asarray(x0, dtype=float),
-        jac=jac,
-        method="lm",
-        options={"xtol": 1e-15, "ftol": 1e-15, "maxiter": max_iter},
+        f, x0, jac=jac, method="lm", options={"xtol": 1e-15, "ftol": 1e-15, "maxiter": max_iter}
     )
-    return sol.x, float(np.linalg.norm(f(sol.x))), int(getattr(sol, "njev", 0) or sol.nfev)
+    resid = float(np.linalg.norm(f(sol.x)))
+    if acceptable(sol.x, resid):
+        return sol.x, resid, int(getattr(sol, "njev", 0) or sol.nfev), "Levenberg–Marquardt"
+    x, evaluations = x0.copy(), 0
+    while evaluations < max_iter:
+        step = np.linalg.lstsq(jac(x), -f(x), rcond=1e-12)[0]
+        x, evaluations = x + step, evaluations + 1
+        if np.linalg.norm(step) <= 1e-15 * max(1.0, float(np.linalg.norm(x))):
+            break
+    resid_gn = float(np.linalg.norm(f(x)))
+    if acceptable(x, resid_gn):
+        return x, resid_gn, evaluations, "minimum-norm Gauss–Newton"
+    raise ModelError(
+        f"no equilibrium found near the rigid one: |f| = {min(resid, resid_gn):.3e} after "
+        f"Levenberg–Marquardt and Gauss–Newton, against {target:.3e} needed"
+    )
 
 
 def rigid_reference(inertia: np.ndarray, omega: float) -> dict:
@@ -201,9 +231,11 @@ def linearize(scenario: Scenario) -> Linearization:
     """Equilibrium, eigenvalues, modes and the rigid reference of a scenario.
 
     The equilibrium is θ = 0, ω = (0, 0, Ω), p = 0, with the booms at their static deflection,
-    found by Levenberg–Marquardt on f(x) = 0 of the generated Euler-form model; the motion is the
-    eigen-decomposition of the generated ∂f/∂x there, with the radiation off (ν = 0, t = 0).
-    Raises ModelError when no generated model fits.
+    found by a Newton-type solve of f(x) = 0 of the generated Euler-form model
+    (:func:`equilibrium`); the motion is the eigen-decomposition of the generated ∂f/∂x there,
+    with the radiation off (ν = 0, t = 0).
+    Raises ModelError when no generated model fits, or when no equilibrium is found near the
+    rigid one.
 
     >>> lin = lzeebe.linearize(lzeebe.load_scenario("case2a"))
     >>> lin.modes[1].label, round(lin.modes[1].omega_rad_s / lin.orbital_rate_rad_s, 3)
@@ -254,7 +286,7 @@ def _linearization(scenario: Scenario):
         return np.array(model.call("jac_f_x", x, 0.0, pvec, 0.0), dtype=float)
 
     x0 = lay.assemble(np.zeros(nq), [0.0, 0.0, omega], np.zeros(nq), np.zeros(3))
-    xeq, resid, iters = equilibrium(f, jac, x0)
+    xeq, resid, iters, method = equilibrium(f, jac, x0, angles=lay.attitude)
     a = jac(xeq)
     lam, vecs = np.linalg.eig(a)
 
@@ -301,6 +333,7 @@ def _linearization(scenario: Scenario):
             "residual_norm": resid,
             "initial_residual_norm": float(np.linalg.norm(f(x0))),
             "newton_iterations": iters,
+            "method": method,
             "tip_deflection_m": [
                 float(qk * craft.modes[k // 2].phi_tip) for k, qk in enumerate(xeq[lay.q])
             ],
@@ -365,7 +398,7 @@ def format_report(out: dict) -> str:
         + ", ".join(f"{w:.6g}" for w in out["boom_modal_omega_rad_s"])
         + " rad/s",
         "",
-        "equilibrium: Newton–Levenberg–Marquardt (SciPy) from the rigid one, "
+        f"equilibrium: {eq['method']} from the rigid one, "
         f"{eq['newton_iterations']} Jacobian evaluations, "
         f"|f| = {eq['initial_residual_norm']:.3e} → {eq['residual_norm']:.3e}",
         "  θ = ("

@@ -274,3 +274,25 @@ def test_cli_bad_file_exits_2_without_traceback(tmp_path):
     assert "lenght_m" in res.stderr
     assert "Traceback" not in res.stderr
     assert res.stdout == ""
+
+
+def test_a_neutral_pitch_does_not_send_the_solve_away():
+    """Four equal booms at 45° to the body axes (I_x = I_y): pitch is neutral, and the damped
+    least-squares steps ran along it to θ3 ≈ −5e13 rad with |f| stuck at 1e-7. The solve now
+    falls back to a minimum-norm Gauss–Newton and stays at θ3 = 0 with |f| at rounding."""
+    sets = [f"booms[{i}].angle_deg={a}" for i, a in zip(range(1, 5), (45, 135, 225, 315))]
+    lin = lzeebe.linearize(lzeebe.load_scenario("square", sets))
+    eq = lin.data["equilibrium"]
+    assert eq["method"] == "minimum-norm Gauss–Newton"
+    assert abs(eq["state"]["theta3"]) < 1e-9
+    assert eq["residual_norm"] < 1e-10 * eq["initial_residual_norm"]
+
+
+def test_an_equilibrium_that_is_not_found_is_an_error_not_a_result():
+    from lzeebe.runtime.linearize import equilibrium
+
+    def f(x):
+        return np.array([x[0] ** 2 + 1.0])  # no root
+
+    with pytest.raises(lzeebe.ModelError, match="no equilibrium found"):
+        equilibrium(f, lambda x: np.array([[2 * x[0]]]), np.array([0.5]), max_iter=20)
