@@ -70,14 +70,26 @@ def boom_steps(d, at) -> list:
                 at,
             )
         )
+    m = d.model.modes_per_boom
+    kept = (
+        "one bending mode per boom and direction"
+        if m == 1
+        else f"{m} bending modes per boom and direction"
+    )
     out += [
         model_input(
             "(33)",
-            "one bending mode per boom and direction",
+            kept,
             "The report represents each boom's displacement by the first bending mode of the "
             "fixed-base boom with its balloon: v_i = φ_i(x) q_{2i−1}, w_i = φ_i(x) q_{2i}. "
-            "φ_i is computed by the runtime from the cantilever's frequency equation (§7; "
-            "docs/validation.md checks it against a finite-element beam).",
+            + (
+                ""
+                if m == 1
+                else f"This model keeps the first {m}: v_i = Σ_j φ_j(x) q_{{v,j}}, w_i = "
+                "Σ_j φ_j(x) q_{w,j}, mass-orthonormal with the tip mass. "
+            )
+            + "The modes are computed by the runtime from the cantilever's frequency equation "
+            "(§7; docs/validation.md checks them against a finite-element beam).",
         ),
         model_input(
             "(34)–(36)",
@@ -88,6 +100,23 @@ def boom_steps(d, at) -> list:
         ),
         derived("(72)", "tip positions r_i(ℓ_i) + u_i(ℓ_i)", sp.Matrix.hstack(*d["tips"]), at),
     ]
+    if m > 1:
+        bm = s.booms[0]
+        out.append(
+            derived(
+                "(35), (39), (84)",
+                f"boom 1's modal integrals for {m} modes: b_j, k_j, G_jk, C_jk",
+                sp.Matrix.vstack(
+                    sp.Matrix([list(bm.bs)]),
+                    sp.Matrix([list(bm.ks)]),
+                    bm.G_matrix,
+                    bm.C_matrix,
+                ),
+                note="Rows: b_j = ∫xφ_j dm (generalizes 35); k_j = ∫EIφ_j''² dx = ω_j², with "
+                "∫EIφ_j''φ_k''dx = 0 for j ≠ k (39); G_jk = ∫[ρ(ℓ²−x²)/2 + Mℓ]φ_j'φ_k'dx, not "
+                "diagonal (39); C_jk = ∫cφ_jφ_k dx (84, 88). ∫φ_jφ_k dm = δ_jk (34).",
+            )
+        )
     return out
 
 
@@ -163,6 +192,7 @@ def mass_steps(d, at) -> list:
 def energy_steps(d, at) -> list:
     s = d.symbols
     m = d.model
+    one_mode = m.modes_per_boom == 1
     om = s.glob("Omega")
     la = sp.Matrix(s.dcm[:, 0])
     a_syms = continuum.axial_load_symbols(s)
@@ -248,6 +278,14 @@ def energy_steps(d, at) -> list:
             d["V_EL"],
             report_forms.elastic_potential_39(s, a_syms),
             note="k_i = ∫EIφ''²dx and G_i = ∫[ρ(ℓ²−x²)/2 + Mℓ]φ'²dx by their definitions (39).",
+        )
+        if one_mode
+        else derived(
+            "(30), (39)",
+            "V_EL = ½Σ∫[P_i(v_i'² + w_i'²) + EI_i(v_i''² + w_i''²)]dx, in the modal integrals",
+            d["V_EL"],
+            note="Generalizes (39): ½Σ_i Σ_jk (k_jδ_jk + ε_A a_i G_jk)(q_{v,j}q_{v,k} + "
+            "q_{w,j}q_{w,k}).",
         ),
         model_input(
             "(39)",
@@ -265,6 +303,13 @@ def energy_steps(d, at) -> list:
                 "F = ½Σ∫c_i(v̇_i² + ẇ_i²)dx over the booms, in the modal integral C_i = ∫cφ²dx",
                 d["F"],
                 report_forms.rayleigh_80(s),
+            )
+            if one_mode
+            else derived(
+                "(80)–(84)",
+                "F = ½Σ∫c_i(v̇_i² + ẇ_i²)dx over the booms, in the modal integrals C_jk",
+                d["F"],
+                note="Generalizes (80)–(84): ½Σ_i Σ_jk C_jk(q̇_{v,j}q̇_{v,k} + q̇_{w,j}q̇_{w,k}).",
             ),
             compared(
                 "(85)→(88)",
@@ -273,12 +318,20 @@ def energy_steps(d, at) -> list:
                 report_forms.modal_damping_88(c1.zeta, c1.omega, c1.M, bm.phi),
                 note="∫ρφ²dx = 1 − Mφ(ℓ)² follows from the normalization (34): the balloon is "
                 "not damped.",
+            )
+            if one_mode
+            else derived(
+                "(85)→(88)",
+                "C_jk = ∫c_1φ_jφ_k dx with c_1 = 2ζ_1ω_1ρ_1 (85), boom 1",
+                continuum.modal_damping(bm),
+                note="Generalizes (88): the same distributed damping, tuned to the fundamental, "
+                "projected onto the modes; ∫ρφ_jφ_k dx = δ_jk − Mφ_j(ℓ)φ_k(ℓ) by (34).",
             ),
             consistency(
                 "(84)",
                 "Q_D = −∂F/∂q̇",
                 d["Q_D"],
-                report_forms.damping_84(s),
+                report_forms.damping_84(s) if one_mode else -d["F"].diff(sp.Matrix(s.p)),
             ),
         ]
     return out

@@ -204,8 +204,8 @@ def build_functions(d, form: str) -> FormFunctions:
 
     tips = _matrix(part("tips"), (len(s.booms), 3)).T
     defl = ca.vertcat(
-        ca.horzcat(*[tr(bm.phi * bm.qv) for bm in s.booms]),
-        ca.horzcat(*[tr(bm.phi * bm.qw) for bm in s.booms]),
+        ca.horzcat(*[tr(_tip_sum(bm.phis, bm.qvs)) for bm in s.booms]),
+        ca.horzcat(*[tr(_tip_sum(bm.phis, bm.qws)) for bm in s.booms]),
     )
     ell_m = _matrix(ell, (3, 3))
 
@@ -239,3 +239,8 @@ def build_functions(d, form: str) -> FormFunctions:
         "dcm": ca.Function(pre + "dcm", [x], [ell_m], ["x"], ["ell"]),
     }
     return FormFunctions(form, names, funcs)
+
+
+def _tip_sum(phis, coordinates):
+    """Σ_j φ_j(ℓ) q_j: a boom's tip deflection in one direction, summed over its modes."""
+    return sum(phi * q for phi, q in zip(phis, coordinates, strict=True))

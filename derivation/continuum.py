@@ -36,8 +36,13 @@ class BoomContinuum:
     x0: sp.Symbol  # root distance from C [m]
     zeta: sp.Symbol  # damping factor ζ_i of the distributed damping, Eq. (85)
     omega: sp.Symbol  # the mode's natural frequency ω_i [rad/s]
-    phi: sp.Function  # the mode shape φ_i, an undefined function of x
+    phis: tuple  # the mode shapes φ_j, undefined functions of x (one per mode)
     damping: sp.Function  # the distributed damping c_i(x) [kg/(m s)]
+
+    @property
+    def phi(self) -> sp.Function:
+        """The first mode's shape."""
+        return self.phis[0]
 
 
 def boom_continuum(boom) -> BoomContinuum:
@@ -52,7 +57,10 @@ def boom_continuum(boom) -> BoomContinuum:
         x0=sp.Symbol(f"x0_{i}", nonnegative=True),
         zeta=sp.Symbol(f"zeta{i}", nonnegative=True),
         omega=sp.Symbol(f"omega{i}", positive=True),
-        phi=sp.Function(f"varphi{i}", **r),
+        phis=tuple(
+            sp.Function(f"varphi{i}" if boom.modes == 1 else f"varphi{i}_{j}", **r)
+            for j in range(1, boom.modes + 1)
+        ),
         damping=sp.Function(f"c{i}", **r),
     )
 
@@ -60,23 +68,36 @@ def boom_continuum(boom) -> BoomContinuum:
 def modal_integrals(boom) -> dict:
     """The modal integrals of boom i by their definitions: integrand over x0 ≤ x ≤ ℓ → symbol.
 
-    ∫ EI φ''² dx = k_i (39),  ∫ [ρ(ℓ² − x²)/2 + Mℓ] φ'² dx = G_i (39),  ∫ c φ² dx = C_i (84).
+    ∫ EI φ_j''φ_k'' dx = k_j δ_jk (39), ∫ [ρ(ℓ² − x²)/2 + Mℓ] φ_j'φ_k' dx = G_jk (39),
+    ∫ c φ_j φ_k dx = C_jk (84). The modes are the cantilever's eigenmodes, orthogonal in the
+    stiffness (the runtime computes every integral by quadrature and checks it); G and C couple
+    the modes. For one mode these are the report's k_i, G_i and C_i.
     """
     c = boom_continuum(boom)
-    phi = c.phi(X)
+    phis = [f(X) for f in c.phis]
     ell = boom.ltip
-    return {
-        sp.expand(c.EI * phi.diff(X, 2) ** 2): boom.k,
-        sp.expand((c.rho * (ell**2 - X**2) / 2 + c.M * ell) * phi.diff(X) ** 2): boom.G,
-        sp.expand(c.damping(X) * phi**2): boom.C,
-    }
+    table = {}
+    for j, fj in enumerate(phis):
+        for k, fk in enumerate(phis[j:], start=j):
+            table[sp.expand(c.EI * fj.diff(X, 2) * fk.diff(X, 2))] = (
+                boom.ks[j] if j == k else sp.Integer(0)
+            )
+            axial = (c.rho * (ell**2 - X**2) / 2 + c.M * ell) * fj.diff(X) * fk.diff(X)
+            table[sp.expand(axial)] = boom.Gs[j][k]
+            table[sp.expand(c.damping(X) * fj * fk)] = boom.Cs[j][k]
+    return table
 
 
 def normalization_integral(boom) -> dict:
-    """∫ ρ φ² dx = 1 − M φ(ℓ)², from the normalization ∫ φ² dm = 1 of Eq. (34)
-    (dm = [ρ + M δ(x − ℓ)] dx)."""
+    """∫ ρ φ_j φ_k dx = δ_jk − M φ_j(ℓ)φ_k(ℓ), from the normalization ∫ φ_j φ_k dm = δ_jk of
+    Eq. (34) (dm = [ρ + M δ(x − ℓ)] dx)."""
     c = boom_continuum(boom)
-    return {sp.expand(c.rho * c.phi(X) ** 2): 1 - c.M * boom.phi**2}
+    phis = [f(X) for f in c.phis]
+    return {
+        sp.expand(c.rho * fj * fk): int(j == k) - c.M * boom.phis[j] * boom.phis[k]
+        for j, fj in enumerate(phis)
+        for k, fk in enumerate(phis[j:], start=j)
+    }
 
 
 def reduce_to_modal(integrand, boom, coordinates, table=None):
@@ -116,6 +137,7 @@ def axial_load_factor(s, boom) -> sp.Expr:
     direction ê = (E1, E2, E3) and found to be x[(ω·ω)(ê·ê) − (ω·ê)² + Ω²(3(ℓ_a·ê)² − ê·ê)];
     then ê = e_i, a unit vector (step '(22) check'), so ê·ê = 1.
     """
+
     def dot(u, v):
         return (u.T * v)[0]
 
@@ -151,14 +173,20 @@ def elastic_potential(s, a_symbols, axial: bool = True) -> sp.Expr:
     eps = s.glob("eps_A") if axial else 0
     total = sp.Integer(0)
     for bm, a in zip(s.booms, a_symbols, strict=True):
-        c = boom_continuum(bm)
-        phi = c.phi(X)
-        v, w = phi * bm.qv, phi * bm.qw
+        v, w = displacements(bm, bm.qvs, bm.qws)
         p_x = axial_force(bm, a)
-        bending = c.EI * (v.diff(X, 2) ** 2 + w.diff(X, 2) ** 2) / 2
+        bending = boom_continuum(bm).EI * (v.diff(X, 2) ** 2 + w.diff(X, 2) ** 2) / 2
         stretching = eps * p_x * (v.diff(X) ** 2 + w.diff(X) ** 2) / 2
-        total += reduce_to_modal(bending + stretching, bm, [bm.qv, bm.qw, a])
+        total += reduce_to_modal(bending + stretching, bm, [*bm.qvs, *bm.qws, a])
     return total
+
+
+def displacements(boom, v_coordinates, w_coordinates):
+    """v_i(x) = Σ_j φ_j(x) q_{v,j} and w_i(x) = Σ_j φ_j(x) q_{w,j}, Eq. (33)."""
+    phis = [f(X) for f in boom_continuum(boom).phis]
+    v = sum(f * qv for f, qv in zip(phis, v_coordinates, strict=True))
+    w = sum(f * qw for f, qw in zip(phis, w_coordinates, strict=True))
+    return v, w
 
 
 def axial_load_symbols(s) -> list[sp.Symbol]:
@@ -171,18 +199,27 @@ def rayleigh_dissipation(s) -> sp.Expr:
     (80)–(84); with (33) it is ½ Σ C_i (q̇_{2i−1}² + q̇_{2i}²), C_i = ∫ c_i φ_i² dx."""
     total = sp.Integer(0)
     for bm in s.booms:
-        c = boom_continuum(bm)
-        phi = c.phi(X)
-        integrand = c.damping(X) * ((phi * bm.pv) ** 2 + (phi * bm.pw) ** 2) / 2
-        total += reduce_to_modal(integrand, bm, [bm.pv, bm.pw])
+        v_dot, w_dot = displacements(bm, bm.pvs, bm.pws)
+        integrand = boom_continuum(bm).damping(X) * (v_dot**2 + w_dot**2) / 2
+        total += reduce_to_modal(integrand, bm, [*bm.pvs, *bm.pws])
     return total
 
 
-def modal_damping(boom) -> sp.Expr:
-    """C_i = ∫ c_i φ_i² dx with c_i = 2 ζ_i ω_i ρ_i (85): 2ζ_iω_i(1 − M_iφ_i(ℓ_i)²), Eq. (88)."""
+def modal_damping(boom):
+    """C_i = ∫ c_i φ_i² dx with c_i = 2 ζ_i ω_i ρ_i (85): 2ζ_iω_i(1 − M_iφ_i(ℓ_i)²), Eq. (88).
+
+    With m modes, the same distributed damping (ω_i the fundamental's) projected onto them:
+    the matrix C_jk = ∫ c φ_j φ_k dx = 2ζ_iω_i(δ_jk − M φ_j(ℓ)φ_k(ℓ)), which couples the modes
+    through the undamped balloon.
+    """
     c = boom_continuum(boom)
-    integrand = 2 * c.zeta * c.omega * c.rho * c.phi(X) ** 2
-    return reduce_to_modal(integrand, boom, [], normalization_integral(boom))
+    phis = [f(X) for f in c.phis]
+    table = normalization_integral(boom)
+    entries = [
+        [reduce_to_modal(2 * c.zeta * c.omega * c.rho * fj * fk, boom, [], table) for fk in phis]
+        for fj in phis
+    ]
+    return entries[0][0] if boom.modes == 1 else sp.Matrix(entries)
 
 
 def damping_forces(s, rayleigh) -> sp.Matrix:

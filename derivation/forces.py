@@ -68,16 +68,23 @@ def radiation_virtual_work(s, forces=None) -> sp.Expr:
     F_i in body components (default :func:`balloon_forces`).
 
     A virtual displacement of the tip is δR_i = δφ × R_i + δu_i(ℓ_i) (rotation of the body plus
-    elastic displacement), δu_i(ℓ_i) = φ_i(ℓ_i)(δq_{2i−1} n_i + δq_{2i} w_i).
+    elastic displacement), δu_i(ℓ_i) = Σ_j φ_j(ℓ_i)(δq_{v,j} n_i + δq_{w,j} w_i).
     """
     dq, dphi = virtual_symbols(s)
     dphi = sp.Matrix(dphi)
     work = sp.Integer(0)
     forces = balloon_forces(s) if forces is None else forces
+    virtual = dict(zip(s.q, dq, strict=True))
     for bm, f in zip(s.booms, forces, strict=True):
         _, n, w = boom_axes(bm)
         tip = boom_tip_position(bm)
-        du = bm.phi * (dq[2 * bm.i - 2] * n + dq[2 * bm.i - 1] * w)
+        du = sum(
+            (
+                phi * (virtual[qv] * n + virtual[qw] * w)
+                for phi, qv, qw in zip(bm.phis, bm.qvs, bm.qws, strict=True)
+            ),
+            sp.zeros(3, 1),
+        )
         work += (f.T * (dphi.cross(tip) + du))[0]
     return work
 

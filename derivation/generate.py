@@ -12,6 +12,7 @@ Layout, per model description (``generated/booms3/``, ``generated/booms4/``)::
 from __future__ import annotations
 
 import filecmp
+import re
 import shutil
 import tempfile
 from pathlib import Path
@@ -50,7 +51,8 @@ def audit_markdown(model: ModelDescription, d=None) -> str:
 
 
 def audit_path(root: Path, model: ModelDescription) -> Path:
-    return root / "derivation.md" if model.n_booms == 3 else root / model.name / "derivation.md"
+    report = (model.n_booms, model.modes_per_boom) == (3, 1)
+    return root / "derivation.md" if report else root / model.name / "derivation.md"
 
 
 def write_model(root: Path, model: ModelDescription, with_audit: bool = True) -> list[Path]:
@@ -182,12 +184,14 @@ def write_reports(root: Path = GENERATED_DIR, models=MODELS) -> list[Path]:
 
 
 def models_in(root: Path = GENERATED_DIR) -> tuple[ModelDescription, ...]:
-    """The committed models (MODELS) and any other boom count generated/ holds."""
-    counts = {m.n_booms for m in MODELS}
+    """The committed models (MODELS) and any other one generated/ holds (``booms5``,
+    ``booms3m2``, …)."""
+    found = {(m.n_booms, m.modes_per_boom) for m in MODELS}
     for folder in Path(root).glob("booms*"):
-        if folder.is_dir() and folder.name[5:].isdigit():
-            counts.add(int(folder.name[5:]))
-    return tuple(ModelDescription(n_booms=n) for n in sorted(counts))
+        match = re.fullmatch(r"booms(\d+)(?:m(\d+))?", folder.name)
+        if folder.is_dir() and match:
+            found.add((int(match[1]), int(match[2] or 1)))
+    return tuple(ModelDescription(n_booms=n, modes_per_boom=m) for n, m in sorted(found))
 
 
 def check(root: Path = GENERATED_DIR, models=None) -> list[str]:

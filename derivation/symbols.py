@@ -9,22 +9,26 @@ designs (the report's tetrahedron, or four booms in the plane) are ``ModelDescri
 
 State order (Eq. 58), stated here once and used everywhere::
 
-    x = (p_1..p_2n, ω_x, ω_y, ω_z, q_1..q_2n, attitude)        # EOM: [A] ẋ = {X}
+    x = (p_1..p_2nm, ω_x, ω_y, ω_z, q_1..q_2nm, attitude)      # EOM: [A] ẋ = {X}
 
 with ``attitude = θ1, θ2, θ3`` (Euler form, the report's) or ``e0, e1, e2, e3`` (a unit
-quaternion of the body relative to the orbital axes abc). Boom i carries q_{2i−1} = v_i (along
-n_i, horizontal and normal to the boom) and q_{2i} = w_i (along e_i × n_i: out of the spacecraft
-plane for a boom in it); p_k = q̇_k.
+quaternion of the body relative to the orbital axes abc). With m modes per boom and direction,
+boom i's displacement along n_i (horizontal and normal to the boom) is v_i = Σ_j φ_j q_{v,j} and
+along w_i = e_i × n_i (out of the spacecraft plane for a boom in it) w_i = Σ_j φ_j q_{w,j},
+q_{v,j} = q[((i−1)·2)·m + j], q_{w,j} = q[((i−1)·2 + 1)·m + j] (:func:`q_index`); for the
+report's one mode, q_{2i−1} = v_i and q_{2i} = w_i. p_k = q̇_k.
 """
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from functools import cached_property
 
 import sympy as sp
 
 ATTITUDE_FORMS = ("euler", "quaternion")
+MAX_MODES = 6
 
 
 @dataclass(frozen=True)
@@ -32,7 +36,7 @@ class ModelDescription:
     """What the derivation is asked to derive.
 
     n_booms: number of booms (the report: 3); each one's direction (β_i, γ_i) is a parameter.
-    modes_per_boom: bending modes per boom and direction (the report: 1; only 1 is derived).
+    modes_per_boom: bending modes per boom and direction (the report: 1).
     gravity_gradient, radiation, damping, axial_stiffening: effects derived into the equations.
     """
 
@@ -47,18 +51,19 @@ class ModelDescription:
         problems = []
         if not isinstance(self.n_booms, int) or self.n_booms < 1:
             problems.append(f"n_booms = {self.n_booms!r}: expected a whole number ≥ 1")
-        if self.modes_per_boom != 1:
+        if not isinstance(self.modes_per_boom, int) or not 1 <= self.modes_per_boom <= MAX_MODES:
             problems.append(
-                f"modes_per_boom = {self.modes_per_boom!r}: only the report's single mode per "
-                "boom is derived; use modes_per_boom = 1"
+                f"modes_per_boom = {self.modes_per_boom!r}: expected a whole number from 1 to "
+                f"{MAX_MODES}"
             )
         if problems:
             raise ValueError("model description: " + "; ".join(problems))
 
     @property
     def name(self) -> str:
-        """Folder name under generated/: ``booms3`` and so on."""
-        return f"booms{self.n_booms}"
+        """Folder name under generated/: ``booms3`` (one mode per boom), ``booms3m2``, …"""
+        m = self.modes_per_boom
+        return f"booms{self.n_booms}" if m == 1 else f"booms{self.n_booms}m{m}"
 
     @property
     def n_q(self) -> int:
@@ -85,24 +90,115 @@ def _syms(names: list[str]) -> list[sp.Symbol]:
 
 @dataclass(frozen=True)
 class BoomSymbols:
-    """Symbols of boom i (1-based index ``i``); units in brackets."""
+    """Symbols of boom i (1-based index ``i``) with m modes per direction; units in brackets.
+
+    Per mode j (tuples of length m): b_j, k_j, φ_j(ℓ), and the coordinates q_{v,j}, q_{w,j} with
+    their rates; G and C are symmetric m × m (tuples of rows, one symbol per pair j ≤ k). For
+    one mode the names are the report's (b1, k1, G1, C1, phi1) and ``b``, ``k``, ``G``, ``C``,
+    ``phi``, ``qv``, ``qw``, ``pv``, ``pw`` are mode 1's.
+    """
 
     i: int
     beta: sp.Symbol  # azimuth in the spacecraft plane from x [rad]
     gamma: sp.Symbol  # elevation above the spacecraft plane [rad] (the report: 0)
     ltip: sp.Symbol  # distance from C to the tip (balloon centre) [m]
-    b: sp.Symbol  # ∫ x φ dm [kg^½ m], Eq. (35)
+    bs: tuple  # ∫ x φ_j dm [kg^½ m], Eq. (35)
     J: sp.Symbol  # ∫ x² dm [kg m²], Eq. (36)
-    k: sp.Symbol  # ∫ EI φ''² dx = ω_i² [s⁻²], Eq. (39)
-    G: sp.Symbol  # ∫ [ρ(ℓ²−x²)/2 + Mℓ] φ'² dx [–], Eq. (39)
-    C: sp.Symbol  # modal damping coefficient [s⁻¹], Eq. (88)
-    phi: sp.Symbol  # φ_i(ℓ_i) [kg^-½], Eq. (72)
+    ks: tuple  # ∫ EI φ_j''² dx = ω_j² [s⁻²], Eq. (39)
+    Gs: tuple  # ∫ [ρ(ℓ²−x²)/2 + Mℓ] φ_j'φ_k' dx [–], Eq. (39)
+    Cs: tuple  # modal damping ∫ c φ_j φ_k dx [s⁻¹], Eq. (88)
+    phis: tuple  # φ_j(ℓ_i) [kg^-½], Eq. (72)
     rb: sp.Symbol  # balloon radius [m]
     crd: sp.Symbol  # coefficient of diffuse reflection [–]
-    qv: sp.Symbol  # q_{2i−1}: modal coordinate along n_i (in-plane) [m kg^½]
-    qw: sp.Symbol  # q_{2i}: modal coordinate along w_i (out of plane) [m kg^½]
-    pv: sp.Symbol
-    pw: sp.Symbol
+    qvs: tuple  # modal coordinates along n_i (in-plane) [m kg^½]
+    qws: tuple  # modal coordinates along w_i (out of plane) [m kg^½]
+    pvs: tuple
+    pws: tuple
+
+    @property
+    def modes(self) -> int:
+        return len(self.bs)
+
+    # Mode 1 (the report's single mode).
+    b = property(lambda self: self.bs[0])
+    k = property(lambda self: self.ks[0])
+    G = property(lambda self: self.Gs[0][0])
+    C = property(lambda self: self.Cs[0][0])
+    phi = property(lambda self: self.phis[0])
+    qv = property(lambda self: self.qvs[0])
+    qw = property(lambda self: self.qws[0])
+    pv = property(lambda self: self.pvs[0])
+    pw = property(lambda self: self.pws[0])
+
+    @property
+    def G_matrix(self) -> sp.Matrix:
+        return sp.Matrix(self.Gs)
+
+    @property
+    def C_matrix(self) -> sp.Matrix:
+        return sp.Matrix(self.Cs)
+
+    @property
+    def parameters(self) -> list[sp.Symbol]:
+        """This boom's parameters in vector order: β, γ, ℓ, b_j, J, k_j, G_jk (j ≤ k), C_jk
+        (j ≤ k), φ_j(ℓ), r, c_rd."""
+        m = self.modes
+        upper = [(j, k) for j in range(m) for k in range(j, m)]
+        return [
+            self.beta,
+            self.gamma,
+            self.ltip,
+            *self.bs,
+            self.J,
+            *self.ks,
+            *(self.Gs[j][k] for j, k in upper),
+            *(self.Cs[j][k] for j, k in upper),
+            *self.phis,
+            self.rb,
+            self.crd,
+        ]
+
+
+def q_index(i: int, direction: int, mode: int, modes: int) -> int:
+    """0-based index in q of boom i (from 1), direction 0 (v) or 1 (w), mode j (from 1):
+    ((i − 1)·2 + d)·m + j − 1 (for one mode: q_{2i−1} = v_i, q_{2i} = w_i)."""
+    return ((i - 1) * 2 + direction) * modes + mode - 1
+
+
+def _boom_symbols(i: int, m: int, q: list, p: list) -> BoomSymbols:
+    def per_mode(stem):
+        names = [f"{stem}{i}"] if m == 1 else [f"{stem}{i}_{j}" for j in range(1, m + 1)]
+        return tuple(_syms(names))
+
+    def symmetric(stem):
+        if m == 1:
+            return ((sp.Symbol(f"{stem}{i}", real=True),),)
+        sym = {
+            (j, k): sp.Symbol(f"{stem}{i}_{j + 1}{k + 1}", real=True)
+            for j in range(m)
+            for k in range(j, m)
+        }
+        return tuple(tuple(sym[min(j, k), max(j, k)] for k in range(m)) for j in range(m))
+
+    def coords(vec, direction):
+        return tuple(vec[q_index(i, direction, j, m)] for j in range(1, m + 1))
+
+    one = {
+        nm: sp.Symbol(f"{nm}{i}", real=True) for nm in ("beta", "gamma", "ltip", "J", "rb", "crd")
+    }
+    return BoomSymbols(
+        i=i,
+        **one,
+        bs=per_mode("b"),
+        ks=per_mode("k"),
+        Gs=symmetric("G"),
+        Cs=symmetric("C"),
+        phis=per_mode("phi"),
+        qvs=coords(q, 0),
+        qws=coords(q, 1),
+        pvs=coords(p, 0),
+        pws=coords(p, 1),
+    )
 
 
 @dataclass(frozen=True)
@@ -127,15 +223,7 @@ class ModelSymbols:
         n = m.n_q
         q = _syms([f"q{k}" for k in range(1, n + 1)])
         p = _syms([f"p{k}" for k in range(1, n + 1)])
-        booms = []
-        for i in range(1, m.n_booms + 1):
-            names = ["beta", "gamma", "ltip", "b", "J", "k", "G", "C", "phi", "rb", "crd"]
-            s = dict(zip(names, _syms([f"{nm}{i}" for nm in names]), strict=True))
-            booms.append(
-                BoomSymbols(
-                    i=i, **s, qv=q[2 * i - 2], qw=q[2 * i - 1], pv=p[2 * i - 2], pw=p[2 * i - 1]
-                )
-            )
+        booms = [_boom_symbols(i, m.modes_per_boom, q, p) for i in range(1, m.n_booms + 1)]
         hub = dict(
             zip(
                 ["xx", "yy", "zz", "xy", "xz", "yz"],
@@ -183,7 +271,7 @@ class ModelSymbols:
         """The parameter vector, in order: globals, hub inertia, then boom by boom."""
         out = list(self.globals_) + list(self.hub.values())
         for bm in self.booms:
-            out += [bm.beta, bm.gamma, bm.ltip, bm.b, bm.J, bm.k, bm.G, bm.C, bm.phi, bm.rb, bm.crd]
+            out += bm.parameters
         return out
 
 
@@ -220,7 +308,7 @@ PARAMETER_DOCS = {
 
 
 def parameter_doc(name: str) -> tuple[str, str]:
-    """(unit, meaning) of a parameter by its name (``b2`` → the doc of ``b``)."""
+    """(unit, meaning) of a parameter by its name (``b2`` and ``b2_1`` → the doc of ``b``)."""
     if name in PARAMETER_DOCS:
         return PARAMETER_DOCS[name]
-    return PARAMETER_DOCS[name.rstrip("0123456789")]
+    return PARAMETER_DOCS[re.sub(r"\d+(_\d+)?$", "", name)]

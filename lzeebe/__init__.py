@@ -33,7 +33,7 @@ from lzeebe.runtime.integrators import Integration, Integrator, RK4Gill
 from lzeebe.runtime.layout import StateLayout
 from lzeebe.runtime.linearize import Linearization, Mode, linearize
 from lzeebe.runtime.loader import Model, ModelError, load_model
-from lzeebe.runtime.modes import BoomMode, boom_mode
+from lzeebe.runtime.modes import BoomMode, BoomModes, boom_mode, boom_modes
 from lzeebe.runtime.outputs import read_trajectory_csv
 from lzeebe.runtime.run import IncompleteRunError, OutputError, Run, read_run, simulate
 from lzeebe.runtime.scenario import (
@@ -52,6 +52,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "BoomMode",
+    "BoomModes",
     "Cvodes",
     "Dop853",
     "IncompleteRunError",
@@ -73,6 +74,7 @@ __all__ = [
     "SunlitSchedule",
     "audit",
     "boom_mode",
+    "boom_modes",
     "derive",
     "euler_from_dcm",
     "initial_state",

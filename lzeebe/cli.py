@@ -44,13 +44,24 @@ def _derive(args) -> int:
             print(f"wrote {path}")
         return 0
     models = None
-    if args.booms:
-        from lzeebe.derivation.symbols import ModelDescription
+    if args.booms or args.modes:
+        from lzeebe.derivation.symbols import MAX_MODES, ModelDescription
 
-        models = generate.models_in(GENERATED_DIR) + tuple(
-            ModelDescription(n_booms=n) for n in args.booms
+        if args.modes is not None and not 1 <= args.modes <= MAX_MODES:
+            print(
+                f"lzeebe derive: --modes {args.modes}: expected a whole number from 1 to "
+                f"{MAX_MODES}",
+                file=sys.stderr,
+            )
+            return 2
+        if any(n < 1 for n in args.booms or []):
+            print("lzeebe derive: --booms: expected whole numbers ≥ 1", file=sys.stderr)
+            return 2
+        wanted = tuple(
+            ModelDescription(n_booms=n, modes_per_boom=args.modes or 1) for n in args.booms or [3]
         )
-        models = tuple({m.n_booms: m for m in models}.values())
+        models = generate.models_in(GENERATED_DIR) + wanted
+        models = tuple({(m.n_booms, m.modes_per_boom): m for m in models}.values())
     files = generate.regenerate(GENERATED_DIR, models)
     print(f"wrote {len(files)} files under {GENERATED_DIR}")
     return 0
@@ -211,6 +222,12 @@ def build_parser() -> argparse.ArgumentParser:
         nargs="+",
         metavar="N",
         help="also generate the model for N booms (generated/boomsN)",
+    )
+    d.add_argument(
+        "--modes",
+        type=int,
+        metavar="M",
+        help="with M bending modes per boom and direction (generated/boomsNmM; default 1)",
     )
     d.set_defaults(func=_derive)
     au = sub.add_parser(

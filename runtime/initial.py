@@ -12,12 +12,17 @@ __all__ = ["initial_state"]
 
 
 def _modal_coordinates(craft: Spacecraft) -> np.ndarray:
-    """q(0): given, or from the tip deflections v_i = φ_i(ℓ) q_{2i−1}, w_i = φ_i(ℓ) q_{2i}."""
+    """q(0): given, or from the tip deflections v_i = φ_i(ℓ) q_{2i−1}, w_i = φ_i(ℓ) q_{2i} (with
+    several modes per boom, in the first mode: q_{v,1} = v_i/φ_1(ℓ), the others zero)."""
     ini = craft.scenario.initial
-    if ini.tip_deflection_m is not None:
-        phis = np.repeat([m.phi_tip for m in craft.modes], 2)
-        return np.asarray(ini.tip_deflection_m, dtype=float) / phis
-    return np.asarray(ini.q, dtype=float)
+    if ini.tip_deflection_m is None:
+        return np.asarray(ini.q, dtype=float)
+    m = craft.modes_per_boom
+    tips = np.asarray(ini.tip_deflection_m, dtype=float)
+    phis = np.repeat([mode.phi_tip for mode in craft.modes], 2)
+    q = np.zeros(tips.size * m)
+    q[::m] = tips / phis  # boom i, direction d, mode 1 is q[(2(i−1) + d)·m]
+    return q
 
 
 def initial_state(craft: Spacecraft, model: Model, euler: Model) -> np.ndarray:

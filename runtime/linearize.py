@@ -144,7 +144,9 @@ def _phase(z: complex) -> float:
     return 180.0 if abs(abs(ph) - 180.0) < 1e-6 else ph
 
 
-def _mode_shape(vec: np.ndarray, states: list[str], weights: np.ndarray, cfg: np.ndarray) -> dict:
+def _mode_shape(
+    vec: np.ndarray, states: list[str], weights: np.ndarray, cfg: np.ndarray, modes: int = 1
+) -> dict:
     """Shares of the groups and the normalized mass-weighted configuration part of a mode."""
     c = vec[cfg] * weights
     big = int(np.argmax(np.abs(c)))
@@ -162,7 +164,9 @@ def _mode_shape(vec: np.ndarray, states: list[str], weights: np.ndarray, cfg: np
         elif name == "theta3":
             groups["pitch"] += ek
         elif name.startswith("q"):
-            groups["boom_in" if int(name[1:]) % 2 else "boom_out"] += ek
+            # q_k of boom i, direction d, mode j: k − 1 = (2(i − 1) + d)·m + j − 1
+            direction = ((int(name[1:]) - 1) // modes) % 2
+            groups["boom_out" if direction else "boom_in"] += ek
     shares = {g: float(v / total) for g, v in groups.items()}
     order = sorted(shares, key=lambda g: -shares[g])
     label = " + ".join(GROUPS[g] for g in order if g == order[0] or shares[g] >= SHARE_MIN)
@@ -271,7 +275,7 @@ def _linearization(scenario: Scenario):
     """The JSON-able result, the equilibrium, the Jacobian, its eigenvalues and the states."""
     craft = Spacecraft.from_scenario(scenario)
     n = scenario.n_booms
-    model = load_model(n, "euler", keys=["f", "jac_f_x", "inertia"])
+    model = load_model(n, "euler", keys=["f", "jac_f_x", "inertia"], modes=scenario.modes_per_boom)
     pvec = craft.parameter_vector(model.parameters)
     states = model.states
     lay = model.layout
@@ -302,7 +306,7 @@ def _linearization(scenario: Scenario):
     modes, other = [], []
     for k in np.argsort(np.abs(lam.imag) + 1e-30 * np.abs(lam.real)):
         lk = complex(lam[k])
-        info = _mode_shape(vecs[:, k], states, weights, cfg)
+        info = _mode_shape(vecs[:, k], states, weights, cfg, scenario.modes_per_boom)
         if abs(lk) < ZERO_TOL * omega:
             other.append({"kind": "near-zero", "eigenvalue": [lk.real, lk.imag], **info})
         elif abs(lk.imag) <= 1e-9 * abs(lk):
@@ -334,9 +338,11 @@ def _linearization(scenario: Scenario):
             "initial_residual_norm": float(np.linalg.norm(f(x0))),
             "newton_iterations": iters,
             "method": method,
-            "tip_deflection_m": [
-                float(qk * craft.modes[k // 2].phi_tip) for k, qk in enumerate(xeq[lay.q])
-            ],
+            "tip_deflection_m": (xeq[lay.q] * craft.tip_values())
+            .reshape(n, 2, scenario.modes_per_boom)
+            .sum(axis=2)
+            .ravel()
+            .tolist(),
             "inertia_kg_m2": inertia_eq.tolist(),
         },
         "eigenvalues": [[float(z.real), float(z.imag)] for z in sorted(lam, key=abs)],

@@ -46,13 +46,19 @@ def cache_root() -> Path:
     return Path(os.environ.get("LZEEBE_CACHE", Path.home() / ".cache" / "lzeebe"))
 
 
-def check_manifest(manifest: Manifest, n_booms: int, *, staleness: bool = True) -> None:
-    """Refuse a generated model that does not fit: boom count, CasADi version, file hashes and
-    (``staleness=True``, where derivation/ is present) the derivation's code hash."""
+def check_manifest(
+    manifest: Manifest, n_booms: int, *, modes: int = 1, staleness: bool = True
+) -> None:
+    """Refuse a generated model that does not fit: boom and mode counts, CasADi version, file
+    hashes and (``staleness=True``, where derivation/ is present) the derivation's code hash."""
     problems = []
     folder = manifest.folder
     if manifest.n_booms != n_booms:
         problems.append(f"it is for {manifest.n_booms} booms, not {n_booms}")
+    if manifest.model.get("modes_per_boom", 1) != modes:
+        problems.append(
+            f"it has {manifest.model.get('modes_per_boom', 1)} modes per boom, not {modes}"
+        )
     made = manifest.versions.get("casadi", "?")
     if made.split(".")[:2] != ca.__version__.split(".")[:2]:
         problems.append(f"it was made with CasADi {made}, this is CasADi {ca.__version__}")
@@ -132,6 +138,11 @@ class Model:
         return self.manifest.n_booms
 
     @property
+    def modes(self) -> int:
+        """Bending modes per boom and direction (1: the report's)."""
+        return int(self.manifest.model.get("modes_per_boom", 1))
+
+    @property
     def states(self) -> list[str]:
         return list(self.manifest.forms[self.form].states)
 
@@ -175,13 +186,20 @@ class Model:
         return np.array(out)
 
 
-def model_folder(n_booms: int, generated_dir: Path = GENERATED_DIR) -> Path:
-    folder = Path(generated_dir) / f"booms{n_booms}"
+def model_name(n_booms: int, modes: int = 1) -> str:
+    """The folder of a model under generated/: ``booms3``, or ``booms3m2`` with 2 modes."""
+    return f"booms{n_booms}" if modes == 1 else f"booms{n_booms}m{modes}"
+
+
+def model_folder(n_booms: int, generated_dir: Path = GENERATED_DIR, modes: int = 1) -> Path:
+    folder = Path(generated_dir) / model_name(n_booms, modes)
     if not folder.is_dir():
         have = sorted(p.name for p in Path(generated_dir).glob("booms*") if p.is_dir())
+        what = f"{n_booms} booms" + (f" with {modes} modes per boom" if modes != 1 else "")
+        command = f"lzeebe derive --booms {n_booms}" + (f" --modes {modes}" if modes != 1 else "")
         raise ModelError(
-            f"no generated model for {n_booms} booms: {folder} does not exist (generated/ has "
-            f"{', '.join(have) or 'none'}). Generate it with `lzeebe derive --booms {n_booms}`."
+            f"no generated model for {what}: {folder} does not exist (generated/ has "
+            f"{', '.join(have) or 'none'}). Generate it with `{command}`."
         )
     return folder
 
@@ -238,8 +256,10 @@ def load_model(
     generated_dir: Path = GENERATED_DIR,
     keys=None,
     staleness_check: bool = True,
+    modes: int = 1,
 ) -> Model:
-    """The generated model for ``n_booms`` booms in attitude form ``form``.
+    """The generated model for ``n_booms`` booms in attitude form ``form``, with ``modes``
+    bending modes per boom and direction (1: the report's).
 
     backend: "auto" (compiled C where a C compiler exists, else serialized), "compiled" or
     "serialized". keys: which functions to load (default: all of the form).
@@ -257,13 +277,14 @@ def load_model(
         raise ModelError(f"attitude form {form!r}: expected one of {', '.join(FORMS)}")
     if backend not in BACKENDS:
         raise ModelError(f"backend {backend!r}: expected one of {', '.join(BACKENDS)}")
-    folder = model_folder(n_booms, generated_dir)
+    folder = model_folder(n_booms, generated_dir, modes)
     # One load per process for the same files (a study loads it once per worker); any change
     # to generated/ or derivation/ is a new key, checked again.
     derivation = _signature(DERIVATION_DIR) if staleness_check and DERIVATION_DIR.is_dir() else ()
     memo = (
         str(folder.resolve()),
         n_booms,
+        modes,
         form,
         backend,
         None if keys is None else tuple(keys),
@@ -273,17 +294,17 @@ def load_model(
         derivation,
     )
     if memo not in _LOADED:
-        _LOADED[memo] = _load(folder, n_booms, form, backend, keys, staleness_check)
+        _LOADED[memo] = _load(folder, n_booms, modes, form, backend, keys, staleness_check)
     return _LOADED[memo]
 
 
-def _load(folder, n_booms, form, backend, keys, staleness_check) -> Model:
+def _load(folder, n_booms, modes, form, backend, keys, staleness_check) -> Model:
     """load_model without the memo."""
     try:
         manifest = Manifest.read(folder)
     except ManifestError as exc:
         raise ModelError(str(exc)) from None
-    check_manifest(manifest, n_booms, staleness=staleness_check)
+    check_manifest(manifest, n_booms, modes=modes, staleness=staleness_check)
     entries = manifest.forms[form].functions
     keys = list(entries) if keys is None else list(keys)
     funcs, libs, used = {}, {}, "serialized"

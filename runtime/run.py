@@ -151,7 +151,7 @@ class Run:
 
     @property
     def columns(self) -> list[str]:
-        return trajectory_columns(self.model.n_booms)
+        return trajectory_columns(self.model.n_booms, self.model.modes)
 
     @property
     def array(self) -> np.ndarray:
@@ -269,8 +269,11 @@ def simulate(
     keep = True if out is None else bool(keep)  # in memory, the table is all there is
     craft = Spacecraft.from_scenario(scenario)
     n = scenario.n_booms
-    model = load_model(n, scenario.run.attitude)
-    euler = model if model.form == "euler" else load_model(n, "euler", keys=["dcm", "jac_f_x"])
+    m = scenario.modes_per_boom
+    model = load_model(n, scenario.run.attitude, modes=m)
+    euler = (
+        model if model.form == "euler" else load_model(n, "euler", keys=["dcm", "jac_f_x"], modes=m)
+    )
     x0 = initial_state(craft, model, euler)
     schedule = SunlitSchedule.for_spacecraft(craft)
     integ = integrator if integrator is not None else integrator_for(scenario.run, quiet, model)
@@ -353,7 +356,9 @@ def read_run(folder) -> Run:
     summary = json.loads(summary_path.read_text(encoding="utf-8"))
     scenario = load_scenario({k: v for k, v in params.items() if k != "derived"})
     craft = Spacecraft.from_scenario(scenario)
-    model = load_model(scenario.n_booms, scenario.run.attitude, keys=[])
+    model = load_model(
+        scenario.n_booms, scenario.run.attitude, keys=[], modes=scenario.modes_per_boom
+    )
     schedule = SunlitSchedule.for_spacecraft(craft)
     empty = Integration(
         np.array([]),

@@ -59,7 +59,7 @@ class Key:
     check: str = ""  # for numbers and list items: a key of _CHECKS ("> 0", "in [0, 1]", …)
     doc: str = ""
     choices: tuple[str, ...] = ()
-    length: str = ""  # for lists: "3", or "2n" (two per boom)
+    length: str = ""  # for lists: "3", "2n" (two per boom) or "2nm" (two per boom and mode)
     one_of: str = ""  # at most one key of a group may be given
 
 
@@ -132,12 +132,13 @@ SCHEMA: tuple[Key, ...] = (
     Key("initial.omega_deg_s", "list", 0.0, "deg/s", "",
         "ω_x, ω_y, ω_z: body-axis angular velocity relative to inertial space (frame = "
         "inertial; must be zero for orbital)", length="3"),
-    Key("initial.q", "list", 0.0, "m·kg^½", "", "modal coordinates q1 … q2n (or tip_deflection_m)",
-        length="2n", one_of="initial deflection"),
+    Key("initial.q", "list", 0.0, "m·kg^½", "",
+        "modal coordinates q1 … q2nm (or tip_deflection_m); m = model.modes_per_boom",
+        length="2nm", one_of="initial deflection"),
     Key("initial.tip_deflection_m", "list", OPTIONAL, "m", "",
-        "v1, w1, v2, w2, … tip deflections, instead of q", length="2n",
-        one_of="initial deflection"),
-    Key("initial.q_rate", "list", 0.0, "m·kg^½/s", "", "q̇1 … q̇2n", length="2n"),
+        "v1, w1, v2, w2, … tip deflections, instead of q (with several modes, in the first)",
+        length="2n", one_of="initial deflection"),
+    Key("initial.q_rate", "list", 0.0, "m·kg^½/s", "", "q̇1 … q̇2nm", length="2nm"),
     # [run]
     Key("run.orbits", "number", 20.0, "orbits", "> 0", "duration in orbital periods",
         one_of="duration"),
@@ -161,6 +162,11 @@ SCHEMA: tuple[Key, ...] = (
         "CVODES multistep method (Newton iteration with the generated Jacobian either way); "
         "adams takes about half the steps of bdf on these non-stiff runs",
         choices=("adams", "bdf")),
+    # [model]
+    Key("model.modes_per_boom", "choice", 1, "", "",
+        "bending modes per boom and direction (1: the report's); q then has 2·m entries per "
+        "boom, boom i's v modes then its w modes; needs generated/booms<n>m<m> "
+        "(`lzeebe derive --booms n --modes m`)", choices=(1, 2, 3)),
 )
 # fmt: on
 
@@ -239,8 +245,8 @@ def _suggest(word: str, candidates, prefix: str = "", quote: bool = False) -> st
 
 
 class _Resolver:
-    def __init__(self, n_booms: int, stem: str):
-        self.n_booms, self.stem = n_booms, stem
+    def __init__(self, n_booms: int, stem: str, modes: int = 1):
+        self.n_booms, self.stem, self.modes = n_booms, stem, modes
         self.problems: list[str] = []
         self.bad: set[str] = set()  # labels of values that failed validation
 
@@ -261,7 +267,7 @@ class _Resolver:
         return float(v)
 
     def length(self, k: Key) -> int:
-        return 3 if k.length == "3" else 2 * self.n_booms
+        return {"3": 3, "2n": 2 * self.n_booms, "2nm": 2 * self.n_booms * self.modes}[k.length]
 
     def value(self, k: Key, v, label: str):
         """The checked, converted value, or None (problem recorded)."""
@@ -277,7 +283,7 @@ class _Resolver:
                     raise ValueError("expected a non-empty string without '/' or '\\'")
                 return v
             if k.kind == "choice":
-                if v not in k.choices:
+                if isinstance(v, bool) or v not in k.choices:
                     opts = " or ".join(json.dumps(c) for c in k.choices)
                     near = _suggest(str(v), k.choices, quote=True) if isinstance(v, str) else ""
                     raise ValueError(f"expected {opts}{near}")
@@ -285,7 +291,9 @@ class _Resolver:
             # list
             n = self.length(k)
             what = f"a list of {n} numbers" + (f" ({k.unit})" if k.unit else "")
-            what += "" if k.length == "3" else f", 2 per boom for {self.n_booms} booms"
+            per = 2 * self.modes if k.length == "2nm" else 2
+            modes = f" ({self.modes} modes per boom)" if per != 2 else ""
+            what += "" if k.length == "3" else f", {per} per boom for {self.n_booms} booms{modes}"
             if not isinstance(v, list):
                 raise ValueError(f"expected {what}, got {_kind_name(v)}")
             if len(v) != n and self.n_booms:
@@ -423,7 +431,12 @@ class _Resolver:
 def resolve_scenario(raw: dict, path="<scenario>", stem: str | None = None) -> dict:
     """Fill defaults into a scenario already read as a dict, validate it, return the result."""
     booms = raw.get("booms") if isinstance(raw, dict) else None
-    r = _Resolver(len(booms) if isinstance(booms, list) else 0, stem or Path(str(path)).stem)
+    model = raw.get("model") if isinstance(raw, dict) else None
+    modes = model.get("modes_per_boom", 1) if isinstance(model, dict) else 1
+    modes = modes if modes in _KEYS["model.modes_per_boom"].choices else 1  # else reported
+    r = _Resolver(
+        len(booms) if isinstance(booms, list) else 0, stem or Path(str(path)).stem, int(modes)
+    )
     resolved = r.table(raw, _TREE, "")
     r.cross_checks(resolved)
     if r.problems:

@@ -169,6 +169,13 @@ class RunSection:
 
 
 @dataclass(frozen=True)
+class ModelSection:
+    """[model]: what the generated model keeps of the booms."""
+
+    modes_per_boom: int  # bending modes per boom and direction (the report: 1)
+
+
+@dataclass(frozen=True)
 class Scenario:
     """A validated scenario: every default filled in, SI or unit-named values as in the file.
 
@@ -186,6 +193,7 @@ class Scenario:
     environment: EnvironmentSection
     initial: InitialSection
     run: RunSection
+    model: ModelSection
 
     @classmethod
     def from_dict(cls, resolved: dict) -> Scenario:
@@ -199,6 +207,10 @@ class Scenario:
     @property
     def n_booms(self) -> int:
         return len(self.booms)
+
+    @property
+    def modes_per_boom(self) -> int:
+        return int(self.model.modes_per_boom)
 
     @property
     def duration_s(self) -> float:
@@ -215,5 +227,6 @@ _SUBSECTIONS = {
     ("Scenario", "environment"): EnvironmentSection,
     ("Scenario", "initial"): InitialSection,
     ("Scenario", "run"): RunSection,
+    ("Scenario", "model"): ModelSection,
     ("HubSection", "inertia_kg_m2"): HubInertia,
 }

@@ -15,7 +15,7 @@ import numpy as np
 
 from .ephemeris import EARTH_SUN_RATE_RAD_S, SIDEREAL_YEAR_S, OrbitGeometry
 from .loader import ModelError
-from .modes import BoomMode, boom_mode
+from .modes import BoomMode, BoomModes, boom_modes
 from .sections import Scenario
 
 __all__ = ["SIDEREAL_YEAR_S", "Spacecraft"]
@@ -50,21 +50,33 @@ def _hub_values(sc: Scenario) -> dict:
     return {"Jxxo": j.xx, "Jyyo": j.yy, "Jzzo": j.zz, "Jxyo": j.xy, "Jxzo": j.xz, "Jyzo": j.yz}
 
 
-def _boom_values(i: int, bm, mode: BoomMode, damping: bool) -> dict:
-    """The parameters of boom i (counted from 1): geometry, modal integrals, balloon."""
-    return {
+def _boom_values(i: int, bm, modes: BoomModes, damping: bool) -> dict:
+    """The parameters of boom i (counted from 1): geometry, modal integrals, balloon; with one
+    mode the report's names (b1, k1, G1, C1, phi1), with m modes b1_j, k1_j, G1_jk, C1_jk,
+    phi1_j (j ≤ k), as the generated model's manifest lists them."""
+    m = modes.count
+    c = modes.damping(bm.damping_ratio) if damping else np.zeros((m, m))
+    one = m == 1
+
+    def name(stem, *idx):
+        return f"{stem}{i}" if one else f"{stem}{i}_" + "".join(str(j + 1) for j in idx)
+
+    values = {
         f"beta{i}": math.radians(bm.angle_deg),
         f"gamma{i}": math.radians(bm.elevation_deg),
         f"ltip{i}": bm.root_radius_m + bm.length_m,
-        f"b{i}": mode.b,
-        f"J{i}": mode.J,
-        f"k{i}": mode.k,
-        f"G{i}": mode.G,
-        f"C{i}": mode.damping(bm.damping_ratio) if damping else 0.0,
-        f"phi{i}": mode.phi_tip,
+        f"J{i}": modes.modes[0].J,
         f"rb{i}": bm.balloon_radius_m,
         f"crd{i}": bm.diffuse_reflection,
     }
+    for j, mode in enumerate(modes.modes):
+        values[name("b", j)] = mode.b
+        values[name("k", j)] = mode.k
+        values[name("phi", j)] = mode.phi_tip
+        for k in range(j, m):
+            values[name("G", j, k)] = mode.G if j == k else float(modes.G[j, k])
+            values[name("C", j, k)] = float(c[j, k])
+    return values
 
 
 @dataclass(frozen=True)
@@ -80,21 +92,27 @@ class Spacecraft:
     scenario: Scenario
     orbit_radius_m: float
     orbital_rate_rad_s: float
-    modes: tuple[BoomMode, ...]
+    modes: tuple[BoomMode, ...]  # each boom's first (the report's) mode
     values: MappingProxyType  # parameter name → SI value
     geometry: OrbitGeometry
+    boom_modes: tuple[BoomModes, ...] = ()  # each boom's modes (scenario.model.modes_per_boom)
 
     @classmethod
     def from_scenario(cls, sc: Scenario) -> Spacecraft:
         """Modal integrals, orbit and parameter values of a scenario."""
         values = {**_orbit_values(sc), **_environment_values(sc), **_hub_values(sc)}
-        modes = []
+        all_modes = []
         for i, bm in enumerate(sc.booms, start=1):
-            mode = boom_mode(
-                bm.length_m, bm.mass_per_length_kg_m, bm.EI_N_m2, bm.tip_mass_kg, bm.root_radius_m
+            modes = boom_modes(
+                bm.length_m,
+                bm.mass_per_length_kg_m,
+                bm.EI_N_m2,
+                bm.tip_mass_kg,
+                bm.root_radius_m,
+                count=sc.modes_per_boom,
             )
-            modes.append(mode)
-            values.update(_boom_values(i, bm, mode, sc.environment.damping))
+            all_modes.append(modes)
+            values.update(_boom_values(i, bm, modes, sc.environment.damping))
         geometry = OrbitGeometry(
             radius_m=sc.orbit.orbit_radius_m,
             rate_rad_s=values["Omega"],
@@ -110,14 +128,23 @@ class Spacecraft:
             sc,
             sc.orbit.orbit_radius_m,
             values["Omega"],
-            tuple(modes),
+            tuple(m.modes[0] for m in all_modes),
             MappingProxyType(values),
             geometry,
+            tuple(all_modes),
         )
 
     @property
     def n_booms(self) -> int:
         return len(self.modes)
+
+    @property
+    def modes_per_boom(self) -> int:
+        return self.scenario.modes_per_boom
+
+    def tip_values(self) -> np.ndarray:
+        """φ_j(ℓ) of every modal coordinate, in q order (boom, direction, mode), kg^-½."""
+        return np.concatenate([np.tile([m.phi_tip for m in bm.modes], 2) for bm in self.boom_modes])
 
     @property
     def orbital_period_s(self) -> float:
@@ -134,24 +161,44 @@ class Spacecraft:
         return np.array([self.values[n] for n in names], dtype=float)
 
     def derived_json(self) -> dict:
-        """The ``derived`` object of params.json (interface.md)."""
+        """The ``derived`` object of params.json (interface.md); with several modes per boom each
+        boom also lists them (``modes``: βℓ, ω, φ(ℓ), b, k of each; ``G`` and ``C`` matrices)."""
+        booms = []
+        for i, (m, all_modes) in enumerate(zip(self.modes, self.boom_modes, strict=True), 1):
+            one = self.modes_per_boom == 1
+            entry = {
+                "beta_l": m.beta_l,
+                "omega_rad_s": m.omega_rad_s,
+                "period_s": 2 * math.pi / m.omega_rad_s,
+                "phi_tip": m.phi_tip,
+                "b": m.b,
+                "J": m.J,
+                "k": m.k,
+                "G": m.G,
+                "C": self.values[f"C{i}" if one else f"C{i}_11"],
+                "tip_ratio": m.tip_ratio,
+            }
+            if not one:
+                n = all_modes.count
+                entry["modes"] = [
+                    {
+                        "beta_l": mode.beta_l,
+                        "omega_rad_s": mode.omega_rad_s,
+                        "phi_tip": mode.phi_tip,
+                        "b": mode.b,
+                        "k": mode.k,
+                    }
+                    for mode in all_modes.modes
+                ]
+                entry["G_matrix"] = all_modes.G.tolist()
+                entry["C_matrix"] = [
+                    [self.values[f"C{i}_{min(j, k) + 1}{max(j, k) + 1}"] for k in range(n)]
+                    for j in range(n)
+                ]
+            booms.append(entry)
         return {
             "orbital_rate_rad_s": self.orbital_rate_rad_s,
             "orbit_radius_m": self.orbit_radius_m,
             "orbital_period_s": self.orbital_period_s,
-            "booms": [
-                {
-                    "beta_l": m.beta_l,
-                    "omega_rad_s": m.omega_rad_s,
-                    "period_s": 2 * math.pi / m.omega_rad_s,
-                    "phi_tip": m.phi_tip,
-                    "b": m.b,
-                    "J": m.J,
-                    "k": m.k,
-                    "G": m.G,
-                    "C": self.values[f"C{i + 1}"],
-                    "tip_ratio": m.tip_ratio,
-                }
-                for i, m in enumerate(self.modes)
-            ],
+            "booms": booms,
         }

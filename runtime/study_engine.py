@@ -44,10 +44,10 @@ def estimated_run_s(study: Study) -> float:
     return 0.02 + 0.006 * orbits * study.base.n_booms / 3.0
 
 
-def _warm(n_booms: int, form: str) -> bool:
+def _warm(n_booms: int, form: str, modes: int = 1) -> bool:
     """On a worker: import lzeebe and load the model (compiled already), before the clock."""
-    load_model(n_booms, form)
-    load_model(n_booms, "euler", keys=["dcm", "jac_f_x"])
+    load_model(n_booms, form, modes=modes)
+    load_model(n_booms, "euler", keys=["dcm", "jac_f_x"], modes=modes)
     return True
 
 
@@ -174,7 +174,8 @@ def run_study(
     results = ResultsFile(out / "results.csv", columns, resume)
     done = results.done() if resume else set()
     todo = [k for k in study.indices if k not in done]
-    load_model(study.base.n_booms, study.base.run.attitude)  # compile once, before the workers
+    # compile once, before the workers
+    load_model(study.base.n_booms, study.base.run.attitude, modes=study.base.modes_per_boom)
     keep_dir = str(out / "runs") if keep_runs else None
     own = client is None
     cluster, n_workers, interrupted = None, 1, False
@@ -183,7 +184,8 @@ def run_study(
         client, cluster, n_workers = _client(workers, scheduler)
     else:
         n_workers = max(1, len(client.scheduler_info().get("workers", {})))
-    client.run(_warm, study.base.n_booms, study.base.run.attitude)  # every worker, once
+    base = study.base
+    client.run(_warm, base.n_booms, base.run.attitude, base.modes_per_boom)  # every worker
     cluster_start = time.perf_counter() - cluster_start
     size = batch_size(study, len(todo), n_workers)
     bar = _bar(study, len(done), progress)

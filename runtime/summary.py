@@ -20,7 +20,7 @@ class SummaryAccumulator:
 
     def __init__(self, model: Model):
         self.model = model
-        cols = trajectory_columns(model.n_booms)
+        cols = trajectory_columns(model.n_booms, model.modes)
         n = 2 * model.n_booms
         first = cols.index("tip_v1_m") if n else 0
         self._tips = slice(first, first + n)

@@ -14,15 +14,18 @@ from .spacecraft import Spacecraft
 __all__ = ["TrajectoryBlocks", "dcm", "trajectory_columns"]
 
 
-def trajectory_columns(n_booms: int) -> list[str]:
-    """Column names of ``trajectory.csv`` for ``n_booms`` booms (two bending coordinates each)."""
+def trajectory_columns(n_booms: int, modes: int = 1) -> list[str]:
+    """Column names of ``trajectory.csv`` for ``n_booms`` booms with ``modes`` bending modes per
+    boom and direction (2·modes coordinates each; the tip columns sum the modes)."""
     if isinstance(n_booms, bool) or int(n_booms) != n_booms or n_booms < 0:
         raise ValueError(f"n_booms must be a non-negative integer, got {n_booms!r}")
-    n = int(n_booms)
+    if isinstance(modes, bool) or int(modes) != modes or modes < 1:
+        raise ValueError(f"modes must be a positive integer, got {modes!r}")
+    n, nq = int(n_booms), 2 * int(n_booms) * int(modes)
     cols = ["t_s", "theta1_rad", "theta2_rad", "theta3_rad"]
     cols += ["omega_x_rad_s", "omega_y_rad_s", "omega_z_rad_s"]
-    cols += [f"q{k}" for k in range(1, 2 * n + 1)]
-    cols += [f"q{k}_rate" for k in range(1, 2 * n + 1)]
+    cols += [f"q{k}" for k in range(1, nq + 1)]
+    cols += [f"q{k}_rate" for k in range(1, nq + 1)]
     for i in range(1, n + 1):
         cols += [f"tip_v{i}_m", f"tip_w{i}_m"]
     cols += ["in_shadow", "jacobi_J"]
@@ -106,7 +109,7 @@ class TrajectoryBlocks:
 
     def __init__(self, craft: Spacecraft, model: Model):
         self.craft, self.model = craft, model
-        self.columns = trajectory_columns(model.n_booms)
+        self.columns = trajectory_columns(model.n_booms, model.modes)
         self.pvec = craft.parameter_vector(model.parameters)
         self.unwrap = Unwrap()
         cols, nq = self.columns, model.layout.n_q
@@ -121,7 +124,7 @@ class TrajectoryBlocks:
             "omega": span("omega_x_rad_s", 3),
             "q": span("q1", nq) if nq else None,
             "p": span("q1_rate", nq) if nq else None,
-            "tips": span("tip_v1_m", nq) if nq else None,
+            "tips": span("tip_v1_m", 2 * model.n_booms) if nq else None,
             "shadow": cols.index("in_shadow"),
             "jacobi": cols.index("jacobi_J"),
         }

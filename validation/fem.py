@@ -1,8 +1,9 @@
 """An independent Hermite finite-element model of the uniform cantilever with a tip mass.
 
-The reference of check 6: EI w'''' = ρω²w on [0, ℓ] with cubic Hermite elements (consistent
-mass), clamped at the root, the tip mass on the last translational degree of freedom, in the
-units EI = ρ = ℓ = 1 (so βℓ = ω^½). Nothing here uses runtime/modes.py.
+The reference of check 6 (the lowest mode; the next ones for 6e): EI w'''' = ρω²w on
+[0, ℓ] with cubic Hermite elements (consistent mass), clamped at the root, the tip mass on
+the last translational degree of freedom, in the units EI = ρ = ℓ = 1 (so βℓ = ω^½).
+Nothing here uses runtime/modes.py.
 """
 
 from __future__ import annotations
@@ -95,3 +96,22 @@ def inverse_error(n_el: int = 20) -> float:
     """max |K F − 1| of the assembled stiffness K and the closed-form flexibility F."""
     kk, _ = hermite_matrices(n_el)
     return float(np.max(np.abs(kk @ cantilever_flexibility(n_el) - np.eye(kk.shape[0]))))
+
+
+def fem_cantilever_modes(mu: float, n_el: int = 200, count: int = 3):
+    """The lowest count modes of the same model: (βℓ_1 … βℓ_count, node x, node w (count, n+1)).
+
+    The same flexibility form as ``fem_cantilever``: the count largest eigenvalues 1/ω_j² of
+    Lᵀ F L. Their rounding error is ≈ ε/ω_1² absolute, so ≈ ε (ω_j/ω_1)² relative (2e-10 in
+    1/ω_3², 5e-11 in βℓ_3, at μ = 1000), far below the discretization error at 200 elements.
+    """
+    _, mm = hermite_matrices(n_el)
+    mm[-2, -2] += mu
+    chol = np.linalg.cholesky(mm)
+    c = chol.T @ cantilever_flexibility(n_el) @ chol
+    n = c.shape[0]
+    lam, y = scipy.linalg.eigh(0.5 * (c + c.T), subset_by_index=[n - count, n - 1])
+    lam, y = lam[::-1], y[:, ::-1]  # ascending frequency
+    v = scipy.linalg.solve_triangular(chol.T, y, lower=False)
+    w = np.vstack([np.zeros(count), v[0::2]]).T
+    return lam**-0.25, np.linspace(0.0, 1.0, n_el + 1), w

@@ -1,7 +1,9 @@
-"""Check 6: the boom mode of equations.md §7.
+"""Check 6: the boom mode of equations.md §7, and the higher modes of ``boom_modes``.
 
 βℓ of runtime/modes.py against the independent Hermite finite-element model of ``fem``, the
-Rayleigh estimate, the tip-mass boundary condition, and the reference figures quoted in §7.
+Rayleigh estimate, the tip-mass boundary condition, and the reference figures quoted in §7;
+then (6e) ω_2 and ω_3 of ``boom_modes`` against the same FEM's next eigenvalues, with their tip
+boundary conditions, orthogonality and shapes, and the nominal boom's G_jk.
 """
 
 from __future__ import annotations
@@ -13,15 +15,17 @@ from dataclasses import dataclass
 import numpy as np
 from matplotlib.figure import Figure
 
-from lzeebe import boom_mode
+from lzeebe import boom_mode, boom_modes
 
-from .fem import fem_cantilever, inverse_error
+from .fem import fem_cantilever, fem_cantilever_modes, inverse_error
 from .report import Context, Row, Section, fmt, image, save_figure, table
 
 TITLE = "6. Boom mode shapes"
 ANCHOR = "6-boom-mode-shapes"
 IMAGE = "validation_modes.png"
 MU_VALUES = [0.0, 0.01, 0.1, 0.2, 0.5, 1.0, 1.5, 2.0, 5.0, 10.0, 100.0, 1000.0]
+NOMINAL = (25.0, 0.04, 5.0, 1.5)  # ℓ (m), ρ (kg/m), EI (N·m²), M (kg) of the nominal boom
+HIGHER = (2, 3)  # the higher modes compared with the FEM (6e)
 
 # the nominal boom's figures as equations.md §7 quotes them (every digit is checked)
 REFERENCE = {
@@ -83,6 +87,58 @@ def mu_point(mu: float, n_el: int) -> dict:
     }
 
 
+def _richardson(mu: float, n_el: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """βℓ_1..3 of the FEM with n_el elements, Richardson over n_el/2, and the nodes x, w."""
+    fem, x, w = fem_cantilever_modes(mu, n_el, 3)
+    fem2 = fem_cantilever_modes(mu, n_el // 2, 3)[0]
+    return fem, fem + (fem - fem2) / 15.0, x, w
+
+
+def higher_point(mu: float, n_el: int) -> dict:
+    """Modes 2 and 3 of the unit boom with tip mass μ: βℓ, ω = (βℓ)² against the FEM (raw and
+    Richardson), tip boundary condition, orthogonality of modes 1–3, shape against the FEM."""
+    bm = boom_modes(1.0, 1.0, 1.0, mu, count=3)
+    fem, rich, x, w = _richardson(mu, n_el)
+    out: dict = {"mu": mu}
+    for j in HIGHER:
+        mode, wj = bm.modes[j - 1], w[j - 1]
+        om = mode.omega_rad_s  # = (βℓ)² for the unit boom
+        phi = mode.phi(x)
+        alpha = float(phi @ wj) / float(wj @ wj)  # least-squares scale of the eigenvector
+        bc = mode.d3phi(1.0) + mu * om**2 * mode.phi(1.0)  # EIφ'''(ℓ) + Mω²φ(ℓ)
+        out |= {
+            f"root{j}": mode.beta_l,
+            f"fem{j}": float(fem[j - 1]),
+            f"fem_rel{j}": float(abs(om - fem[j - 1] ** 2) / om),
+            f"rich_rel{j}": float(abs(om - rich[j - 1] ** 2) / om),
+            f"bc{j}": float(abs(bc) / (mode.beta**3 * abs(mode.amplitude))),
+            f"shape{j}": float(np.max(np.abs(alpha * wj - phi)) / np.max(np.abs(phi))),
+        }
+    om2 = bm.omega_rad_s**2
+    stiff = (bm.stiffness_products - np.diag(om2)) / np.sqrt(np.outer(om2, om2))
+    out["ortho"] = float(max(np.max(np.abs(bm.mass_products - np.eye(3))), np.max(np.abs(stiff))))
+    return out
+
+
+def nominal_higher(n_el: int) -> dict:
+    """The nominal boom's ω_1..3 by boom_modes and by the FEM (Richardson), and its G_jk."""
+    ell, rho, ei, tip = NOMINAL
+    bm = boom_modes(ell, rho, ei, tip, count=3)
+    fem, rich, _, _ = _richardson(tip / (rho * ell), n_el)
+    scale = math.sqrt(ei / rho) / ell**2  # ω = (βℓ)² √(EI/ρ) / ℓ²
+    omega = bm.omega_rad_s
+    return {
+        "beta_l": [m.beta_l for m in bm.modes],
+        "omega": omega,
+        "fem": fem**2 * scale,
+        "rich": rich**2 * scale,
+        "fem_rel": np.abs(omega - fem**2 * scale) / omega,
+        "rich_rel": np.abs(omega - rich**2 * scale) / omega,
+        "G": bm.G,
+        "tip_ratio": [m.tip_ratio for m in bm.modes],
+    }
+
+
 def reference_check(val: float, got: float) -> bool:
     """Whether got rounds to val at every digit val is quoted with."""
     digits = len(re.sub(r"[^0-9]", "", str(val)).lstrip("0"))
@@ -99,6 +155,8 @@ class ModesFigures:
     inv_err: float  # max |K F − 1| at 20 elements
     ref: list[tuple[str, float, float, bool]]  # (quantity, §7, modes.py, matches)
     period: float  # 2π/ω of the nominal boom (s)
+    higher: list[dict]  # higher_point of every μ of MU_VALUES
+    nominal: dict  # nominal_higher: ω_1..3 of the nominal boom against the FEM, G_jk
 
     def worst(self, key: str) -> float:
         """The largest value of one figure over μ."""
@@ -119,6 +177,16 @@ class ModesFigures:
         """Criterion 6c: the tip boundary condition holds to 1e-9."""
         return self.worst("bc") < 1e-9
 
+    def worst_higher(self, key: str) -> float:
+        """The largest value of one figure of modes 2 and 3 over μ (key "rich_rel": both)."""
+        return max(d[f"{key}{j}"] for d in self.higher for j in HIGHER)
+
+    @property
+    def ok_higher(self) -> bool:
+        """Criterion 6e: ω_2, ω_3 within 1e-8 of the FEM (Richardson), μ range and nominal."""
+        nominal = bool(np.all(self.nominal["rich_rel"] < 1e-8))
+        return self.worst_higher("rich_rel") < 1e-8 and nominal
+
     @property
     def ok_ref(self) -> bool:
         """Criterion 6d: every quoted figure of §7 matches."""
@@ -134,7 +202,16 @@ def compute(ctx: Context) -> ModesFigures:
         (key, val, getattr(nb, key), reference_check(val, getattr(nb, key)))
         for key, val in REFERENCE.items()
     ]
-    return ModesFigures(n_el, data, inverse_error(20), ref, 2 * math.pi / nb.omega_rad_s)
+    higher = [higher_point(mu, n_el) for mu in MU_VALUES]
+    return ModesFigures(
+        n_el,
+        data,
+        inverse_error(20),
+        ref,
+        2 * math.pi / nb.omega_rad_s,
+        higher,
+        nominal_higher(n_el),
+    )
 
 
 # --------------------------------------------------------------------------------------------
@@ -173,6 +250,13 @@ def _plot_errors(ax, f: ModesFigures, mplot: np.ndarray) -> None:
     )
     ax.loglog(mplot, [d["ray_rel"] for d in data], "s-", label="(Rayleigh − root)/root")
     ax.loglog(mplot, [max(d["bc"], floor) for d in data], "^-", label="tip BC residual (rel.)")
+    for j, marker in zip(HIGHER, "vx", strict=True):
+        ax.loglog(
+            mplot,
+            [max(d[f"rich_rel{j}"], floor) for d in f.higher],
+            marker + "--",
+            label=f"abs(ω_{j} − FEM Richardson)/ω_{j}",
+        )
     ax.set_xlabel("μ   (μ = 0 plotted at 1e-3)")
     ax.set_ylabel("relative difference")
     ax.legend(fontsize=7)
@@ -197,7 +281,7 @@ def plot(ctx: Context, f: ModesFigures) -> None:
 
 
 def rows(f: ModesFigures) -> list[Row]:
-    """The summary rows 6a to 6d."""
+    """The summary rows 6a to 6e."""
     return [
         Row(
             "6a βℓ against Hermite FEM",
@@ -217,6 +301,13 @@ def rows(f: ModesFigures) -> list[Row]:
             "nominal boom matches every quoted digit",
             "all match" if f.ok_ref else "mismatch",
             f.ok_ref,
+        ),
+        Row(
+            "6e ω_2, ω_3 against Hermite FEM",
+            "rel. diff < 1e-8 (Richardson), nominal boom and μ = 0 … 1000",
+            f"max {f.worst_higher('rich_rel'):.1e}; nominal "
+            + ", ".join(f"{v:.1e}" for v in f.nominal["rich_rel"][1:]),
+            f.ok_higher,
         ),
     ]
 
@@ -303,9 +394,67 @@ def _reference(f: ModesFigures) -> list[str]:
     ]
 
 
+def _higher_row(d: dict) -> list[str]:
+    """One line of the table of modes 2 and 3 over μ."""
+    cells = [fmt(d["mu"])]
+    for j in HIGHER:
+        cells += [f"{d[f'root{j}']:.10f}", f"{d[f'fem_rel{j}']:.1e}", f"{d[f'rich_rel{j}']:.1e}"]
+    return cells + [
+        f"{max(d['bc2'], d['bc3']):.1e}",
+        f"{d['ortho']:.1e}",
+        f"{max(d['shape2'], d['shape3']):.1e}",
+    ]
+
+
+def _nominal_row(n: dict, j: int) -> list[str]:
+    """One mode of the nominal boom against the FEM."""
+    i = j - 1
+    return [
+        str(j),
+        f"{n['beta_l'][i]:.10f}",
+        f"{n['omega'][i]:.10g}",
+        f"{n['rich'][i]:.10g}",
+        f"{n['fem_rel'][i]:.1e}",
+        f"{n['rich_rel'][i]:.1e}",
+        f"{2 * math.pi / n['omega'][i]:.3f}",
+        f"{n['tip_ratio'][i]:.6f}",
+    ]
+
+
+def _higher(f: ModesFigures) -> list[str]:
+    """Modes 2 and 3 over μ, the nominal boom's three modes against the FEM, and its G_jk."""
+    header = ["μ"]
+    for j in HIGHER:
+        header += [f"βℓ_{j}", f"ω_{j} vs FEM {f.n_el}", f"ω_{j} vs Richardson"]
+    header += ["tip BC, modes 2–3", "orthogonality, modes 1–3", "shape vs FEM, modes 2–3"]
+    nominal_header = ["mode", "βℓ", "ω, modes.py", "ω, FEM Richardson", f"rel. diff {f.n_el} el."]
+    nominal_header += ["rel. diff Richardson", "period (s)", "1 − Mφ(ℓ)²"]
+    g = f.nominal["G"]
+    return [
+        "Higher modes (`boom_modes` of runtime/modes.py): mode j has the j-th root of the same",
+        "frequency equation, bracketed in ((j − 1)π, jπ) on a grid of the equation divided by",
+        "cosh βℓ, and a cancellation-free form of the shape. ω_j = (βℓ_j)² (unit boom) against",
+        "the FEM's j-th eigenvalue (the same model and flexibility solve as above, its three",
+        f"largest eigenvalues), at {f.n_el} elements and Richardson over {f.n_el}/{f.n_el // 2}:",
+        "",
+        *table(header, [_higher_row(d) for d in f.higher]),
+        "'tip BC' is abs(EIφ_j'''(ℓ) + Mω_j²φ_j(ℓ)) / (EIβ_j³ abs(A_j)); 'orthogonality' the",
+        "largest of abs(∫φ_jφ_k dm − δ_jk) and abs(∫EIφ_j''φ_k'' ds − ω_j²δ_jk)/(ω_jω_k); 'shape'",
+        "the largest nodal difference of the FEM eigenvector (least-squares scaled) and φ_j over",
+        "max abs(φ_j).",
+        "",
+        "The nominal boom (μ = 1.5), ω in rad/s:",
+        "",
+        *table(nominal_header, [_nominal_row(f.nominal, j) for j in (1, 2, 3)]),
+        "Its axial-force matrix G_jk = ∫ [ρ(X² − x²)/2 + M X] φ_j' φ_k' ds (r0 = 0), not diagonal:",
+        "",
+        *table(["", "1", "2", "3"], [[str(i + 1), *(f"{v:.9g}" for v in g[i])] for i in range(3)]),
+    ]
+
+
 def render(ctx: Context, f: ModesFigures) -> Section:
-    """Section 6: rows 6a to 6d, the table over μ, Rayleigh, §7 and the plot."""
+    """Section 6: rows 6a to 6e, the table over μ, Rayleigh, §7, the higher modes, the plot."""
     sec = Section(TITLE, ANCHOR, rows(f))
-    sec.add(*_method(f), *_mu_table(f), *_rayleigh(f), *_reference(f))
+    sec.add(*_method(f), *_mu_table(f), *_rayleigh(f), *_reference(f), *_higher(f))
     sec.add(image(ctx, "Mode check", IMAGE), "")
     return sec

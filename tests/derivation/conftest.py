@@ -12,3 +12,8 @@ def d3():
 @pytest.fixture(scope="session")
 def d4():
     return derive(ModelDescription(n_booms=4))
+
+
+@pytest.fixture(scope="session")
+def d3m2():
+    return derive(ModelDescription(n_booms=3, modes_per_boom=2))

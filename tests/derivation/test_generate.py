@@ -15,7 +15,9 @@ THREE = (ModelDescription(n_booms=3),)
 def test_check_passes_on_committed_and_names_hand_edits(tmp_path):
     root = tmp_path / "generated"
     shutil.copytree(GENERATED_DIR, root)
-    shutil.rmtree(root / "booms4")
+    for other in root.glob("booms*"):
+        if other.name != "booms3":
+            shutil.rmtree(other)
     assert generate.check(root, THREE) == []
     victim = root / "booms3" / "quaternion_f.casadi"
     data = bytearray(victim.read_bytes())

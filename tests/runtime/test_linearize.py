@@ -280,7 +280,9 @@ def test_a_neutral_pitch_does_not_send_the_solve_away():
     """Four equal booms at 45° to the body axes (I_x = I_y): pitch is neutral, and the damped
     least-squares steps ran along it to θ3 ≈ −5e13 rad with |f| stuck at 1e-7. The solve now
     falls back to a minimum-norm Gauss–Newton and stays at θ3 = 0 with |f| at rounding."""
-    sets = [f"booms[{i}].angle_deg={a}" for i, a in zip(range(1, 5), (45, 135, 225, 315))]
+    sets = [
+        f"booms[{i}].angle_deg={a}" for i, a in zip(range(1, 5), (45, 135, 225, 315), strict=True)
+    ]
     lin = lzeebe.linearize(lzeebe.load_scenario("square", sets))
     eq = lin.data["equilibrium"]
     assert eq["method"] == "minimum-norm Gauss–Newton"

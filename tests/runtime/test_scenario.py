@@ -120,7 +120,8 @@ def test_defaults_filled(tmp_path):
         orbits=20.0, output_step_s=10.0, rtol=1e-9, atol=1e-12, attitude="quaternion",
         integrator="auto", max_step_s=10.0, rk4_step_s=1.0, cvodes_method="adams",
     )  # fmt: skip
-    assert set(s) == {"name", "orbit", "hub", "booms", "environment", "initial", "run"}
+    assert set(s) == {"name", "orbit", "hub", "booms", "environment", "initial", "run", "model"}
+    assert s["model"] == {"modes_per_boom": 1}
 
 
 def test_every_schema_key_is_resolved(tmp_path):
