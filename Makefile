@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 CASE   ?= 1
 
-.PHONY: install test test-fast lint format derive check-generated audit docs simulate bench validate capture clean
+.PHONY: install test test-fast lint format derive check-generated audit docs simulate bench validate capture designs clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -58,6 +58,9 @@ validate: $(STAMP)
 
 capture: $(STAMP)
 	$(PY) -m validation.capture_doc
+
+designs: $(STAMP)
+	$(PY) -m validation.designs
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache
