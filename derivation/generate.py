@@ -173,7 +173,9 @@ def write_all(root: Path = GENERATED_DIR, models=MODELS) -> list[Path]:
     return out
 
 
-def write_reports(root: Path = GENERATED_DIR, models=MODELS) -> list[Path]:
+def write_reports(root: Path = GENERATED_DIR, models=None) -> list[Path]:
+    """Write only the audits, of every model generated/ holds (default)."""
+    models = models_in(root) if models is None else models
     out = []
     for model in models:
         path = audit_path(root, model)

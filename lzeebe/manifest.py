@@ -47,7 +47,16 @@ def sha256_file(path: Path) -> str:
 
 # Modules that only write or check the audit (generated/derivation.md): `lzeebe derive --check`
 # covers them; they do not change the equations, so the runtime's staleness check skips them.
-AUDIT_ONLY = ("audit.py", "audit_step.py", "audit_steps.py", "audit_render.py", "report_forms.py")
+AUDIT_ONLY = (
+    "audit.py",
+    "audit_step.py",
+    "audit_steps.py",
+    "audit_geometry.py",
+    "audit_energy.py",
+    "audit_equations.py",
+    "audit_render.py",
+    "report_forms.py",
+)
 
 
 def _docstring_lines(tree: ast.AST) -> set[int]:

@@ -1,0 +1,198 @@
+"""The audit's steps on the equations: Lagrange's equations for q_1 and ω_x step by step
+(40)–(46), Q* (44), N* (52), [A] and {X} (59)–(61), the Jacobi integral (§9), and the
+quaternion form."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from . import continuum, frames, lagrange, report_forms
+from .audit_step import compared, consistency, derived
+
+
+def lagrange_steps(d, at) -> list:
+    """The steps between T and Q*, N*, for q_1 and ω_x."""
+    s = d.symbols
+    potential = d["V_G"] + d["V_EL"]
+    axial = dict(zip(continuum.axial_load_symbols(s), d["a_axial"], strict=True))
+    eq_q = lagrange.elastic_terms(s, d["T"], potential, d["Q_R"] + d["Q_D"], 0)
+    eq_w = lagrange.rotational_terms(s, d["T"], d["N_G"] + d["N_R"], 0)
+    acc = list(s.dp) + list(s.domega)
+    out = [
+        derived("(40)", "q_1: ∂L/∂q̇_1 = ∂T/∂q̇_1", eq_q["dL_dqdot"], at),
+        derived("(40)", "q_1: d/dt(∂L/∂q̇_1), by the chain rule", eq_q["d_dt"], at),
+        derived("(40)", "q_1: ∂L/∂q_1 = ∂T/∂q_1 − ∂V/∂q_1 (a_i held fixed)", eq_q["dL_dq"], at),
+        derived("(41)", "q_1: the generalized force Q_1 = Q_1R + Q_1D", eq_q["Q"], at),
+        derived(
+            "(40)–(41)",
+            "q_1: the residual d/dt(∂L/∂q̇_1) − ∂L/∂q_1 − Q_1",
+            eq_q["residual"].xreplace(axial),
+            at,
+        ),
+        derived(
+            "(45a)",
+            "q_1: its split, the row of [A] (coefficients of ṗ, ω̇)",
+            sp.Matrix([[eq_q["residual"].diff(v) for v in acc]]),
+            at,
+        ),
+        consistency(
+            "(45a)",
+            "q_1: the rest, −residual at ṗ = ω̇ = 0, is the first entry of Q*",
+            -eq_q["residual"].xreplace(axial).xreplace({v: 0 for v in acc}),
+            d["Q_star"][0],
+            at,
+        ),
+        derived("(46)", "ω_x: ∂T/∂ω_x", eq_w["dT_domega"], at),
+        derived("(46)", "ω_x: d/dt(∂T/∂ω_x), by the chain rule", eq_w["d_dt"], at),
+        derived("(46)", "ω_x: the gyroscopic term ([ω̃]∂T/∂ω)_x", eq_w["gyroscopic"], at),
+        derived("(46)", "ω_x: the torque N_x = N_xG + N_xR", eq_w["N"], at),
+        derived(
+            "(46)",
+            "ω_x: the residual d/dt(∂T/∂ω_x) + ([ω̃]∂T/∂ω)_x − N_x",
+            eq_w["residual"],
+            at,
+        ),
+        derived(
+            "(52)",
+            "ω_x: its split, the row of [A] (coefficients of ṗ, ω̇)",
+            sp.Matrix([[eq_w["residual"].diff(v) for v in acc]]),
+            at,
+        ),
+        consistency(
+            "(52)",
+            "ω_x: the rest, −residual at ṗ = ω̇ = 0, is the first entry of N*",
+            -eq_w["residual"].xreplace({v: 0 for v in acc}),
+            d["N_star"][0],
+            at,
+        ),
+    ]
+    q_closed = report_forms.generalized_force_44(
+        s, d["J"], d["K"], potential, d["Q_R"] + d["Q_D"], d["Kstar"]
+    ).xreplace(axial)
+    out += [
+        compared(
+            "(40)–(44)",
+            "Q*: Lagrange's equations for q, the terms free of accelerations",
+            d["Q_star"],
+            q_closed,
+            at,
+            general=True,
+            form=r"Q^*_k = Q_k - \frac{\partial V}{\partial q_k} + \tfrac12\{\omega\}^T"
+            r"\Big[\frac{\partial J}{\partial q_k}\Big]\{\omega\} + \{\omega\}^T"
+            r"\Big\{\frac{\partial K}{\partial q_k}\Big\}"
+            r" - \big(\{\dot K^*\}^T\{\omega\}\big)_k",
+            note="(44) assembled from the derived [J], {K}, V and Q; it holds at every β, γ.",
+        ),
+        compared(
+            "(46)→(52)–(53)",
+            "N*: quasi-coordinate equations, the terms free of accelerations",
+            d["N_star"],
+            report_forms.moment_52(s, d["J"], d["K"], d["N_G"] + d["N_R"]),
+            at,
+            general=True,
+            form=r"\{N^*\} = \{N\}_G + \{N\}_R - [\dot J]\{\omega\}"
+            r" - [\tilde\omega]([J]\{\omega\} + \{K\})",
+            note="(52) assembled from the derived [J], {K} and torques; it holds at every β, γ.",
+        ),
+        compared(
+            "(59)",
+            "[A] dynamic block: [[1, K*ᵀ], [K*, J]]",
+            d["A_dyn"],
+            report_forms.block_A_59(s, d["J"], d["Kstar"]),
+            at,
+            general=True,
+            form=r"\begin{bmatrix} 1 & [K^*]^T \\ [K^*] & [J] \end{bmatrix}"
+            r"\begin{Bmatrix} \dot p \\ \dot\omega \end{Bmatrix} = "
+            r"\begin{Bmatrix} Q^* \\ N^* \end{Bmatrix}",
+        ),
+    ]
+    return out
+
+
+def first_order_steps(d, at) -> list:
+    s = d.symbols
+    block = (
+        r"[A] = \begin{bmatrix} 1 & [K^*]^T & 0 & 0 \\ [K^*] & [J] & 0 & 0 \\"
+        r" 0 & 0 & 1 & 0 \\ 0 & 0 & 0 & 1 \end{bmatrix},\quad \{X\} = \begin{Bmatrix}"
+        r" Q^* \\ N^* \\ p \\ [\Theta]^{-1}(\{\omega\} - \Omega\{\ell_c\})"
+        r" \end{Bmatrix},\quad \{x\} = (p, \omega, q, \theta)"
+    )
+    v_cons = d["V_G"] + continuum.elastic_potential(s, continuum.axial_load_symbols(s), axial=False)
+    return [
+        derived("(59)–(61)", "[A] (Euler form)", d["A"], at, form=block),
+        derived("(60)–(61)", "{X} (Euler form)", d["X"], at, form=block),
+        compared(
+            "§9",
+            "Jacobi integral h = T2 − T0 + V from splitting T in the relative rates",
+            d["h"],
+            report_forms.jacobi_section9(s, d["J"], d["K"], v_cons),
+            at,
+            general=True,
+            form=r"h = T_2 - T_0 + V,\quad T_2 = \tfrac12\omega_r^T[J]\omega_r + \omega_r^T\{K\}"
+            r" + \tfrac12\sum p_k^2,\quad T_0 = \tfrac12\Omega^2\ell_c^T[J]\ell_c",
+        ),
+    ]
+
+
+def quaternion_steps(d, at) -> list:
+    """The quaternion form: its [ℓ], its kinematics, and its [A] and {X} against the Euler form."""
+    s = d.symbols
+    e = s.quat
+    ell_q = frames.quaternion_dcm(e)
+    # The Euler sequence as a product of elementary quaternions: θ2 about y, −θ1 about x, θ3
+    # about z (body from orbital), each q = (cos(φ/2), sin(φ/2) axis).
+    th1, th2, th3 = s.theta
+
+    def about(axis, angle):
+        v = [0, 0, 0]
+        v[axis] = sp.sin(angle / 2)
+        return sp.Quaternion(sp.cos(angle / 2), *v)
+
+    # Each elementary rotation of (10) is C(q) of q = (cos φ/2, sin φ/2 â); in Hamilton's
+    # product the composition C(q1)C(q2) = C(q2 q1) puts them in the reverse order.
+    qe = about(1, th2) * about(0, -th1) * about(2, th3)
+    e_of_theta = {e[0]: qe.a, e[1]: qe.b, e[2]: qe.c, e[3]: qe.d}
+    wr = sp.Matrix(sp.symbols("wr_x wr_y wr_z", real=True))
+    rates = frames.quaternion_rates(e, wr)
+    ell_dot = sum((ell_q.diff(ei) * ri for ei, ri in zip(e, rates, strict=True)), sp.zeros(3, 3))
+    kinematics = (-frames.skew(wr) * ell_q).applyfunc(sp.factor)
+    n = len(s.q)
+    attitude = set(s.theta) | set(e)
+    x_dyn = sp.Matrix.vstack(d["Q_star"], d["N_star"])
+    lc = ell_q[:, 2]
+    x_kin = frames.quaternion_rates(e, sp.Matrix(s.omega) - s.glob("Omega") * lc)
+    return [
+        consistency(
+            "quaternion",
+            "[ℓ] = ((e0² − ē·ē)1 + 2ēēᵀ − 2e0[ẽ])/|e|² is orthogonal",
+            sp.simplify(ell_q.T * ell_q),
+            sp.eye(3),
+        ),
+        compared(
+            "quaternion, (10)",
+            "[ℓ] of the quaternion of the Euler sequence equals (10)",
+            sp.simplify(ell_q.xreplace(e_of_theta)),
+            report_forms.dcm_10(s.theta),
+            note="e = q_y(θ2) q_x(−θ1) q_z(θ3) (Hamilton's product), q_a(φ) = (cos φ/2, "
+            "sin φ/2 â): the quaternion form describes the same attitudes as the Euler form.",
+        ),
+        compared(
+            "quaternion kinematics",
+            "ė0 = −½ē·ω_r, ē' = ½(e0ω_r + ē × ω_r) gives d[ℓ]/dt = −[ω̃_r][ℓ], as (55) for θ",
+            ell_dot.applyfunc(sp.factor),
+            kinematics,
+            note="d[ℓ]/dt = −[ω̃_r][ℓ] is the relation step (55) derives [Θ] from.",
+        ),
+        consistency(
+            "quaternion (59)–(61)",
+            "[A_dyn] and {Q*, N*} hold the attitude only through [ℓ] (attitude symbols in each)",
+            sp.Matrix(
+                [len(d["A_dyn"].free_symbols & attitude), len(x_dyn.free_symbols & attitude)]
+            ),
+            sp.zeros(2, 1),
+            note="So the quaternion form's [A] and {X} are the Euler form's dynamic block with "
+            "[ℓ] = C(e)/|e|² (step 'quaternion, (10)': the Euler form's [ℓ] at the same "
+            f"attitude), over the kinematic rows ṗ… = p and ė: {n + 3} + {n} + 4 states.",
+        ),
+        derived("quaternion (61)", "ė = ½ e ⊗ (ω − Ωℓ_c(e))", x_kin),
+    ]
