@@ -51,6 +51,7 @@ bench: $(STAMP)
 	$(PY) bench/simulate.py
 	$(PY) bench/long_runs.py
 	$(PY) bench/dop853.py
+	$(PY) bench/modes.py
 	$(PY) bench/study.py
 
 validate: $(STAMP)
