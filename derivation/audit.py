@@ -18,8 +18,7 @@ __all__ = ["AuditStep", "audit_steps", "counts", "findings", "select"]
 def report_angles(d) -> dict:
     """The report's boom angles (β = 0°, 120°, 240°, γ = 0) for its three-boom, one-mode model,
     else none: the sheet's forms exist only for the report's spacecraft."""
-    m = d.model
-    return report_forms.report_angles(d.symbols) if (m.n_booms, m.modes_per_boom) == (3, 1) else {}
+    return report_forms.report_angles(d.symbols) if d.model.is_report else {}
 
 
 def audit_steps(d) -> list[AuditStep]:

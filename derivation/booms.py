@@ -44,25 +44,22 @@ def boom_axes(boom) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
     return e, n, w
 
 
+def _modal_field(boom, v_coordinates, w_coordinates) -> sp.Matrix:
+    """Σ_j φ_j(x)(a_j n_i + c_j w_i) for the coordinates a_j (along n_i), c_j (along w_i)."""
+    _, n, w = boom_axes(boom)
+    pairs = zip(mode_placeholders(boom), v_coordinates, w_coordinates, strict=True)
+    return sum((f * (a * n + c * w) for f, a, c in pairs), sp.zeros(3, 1))
+
+
 def boom_position(boom) -> sp.Matrix:
     """r_i + u_i = x e_i + Σ_j φ_j(x)(q_{v,j} n_i + q_{w,j} w_i), Eqs. (22)–(23), (33)
     (one mode: x e_i + φ_i(x)(q_{2i−1} n_i + q_{2i} w_i))."""
-    e, n, w = boom_axes(boom)
-    phis = mode_placeholders(boom)
-    return X_ALONG * e + sum(
-        (f * (qv * n + qw * w) for f, qv, qw in zip(phis, boom.qvs, boom.qws, strict=True)),
-        sp.zeros(3, 1),
-    )
+    return X_ALONG * boom_axes(boom)[0] + _modal_field(boom, boom.qvs, boom.qws)
 
 
 def boom_elastic_velocity(boom) -> sp.Matrix:
     """u̇_i = Σ_j φ_j(x)(q̇_{v,j} n_i + q̇_{w,j} w_i), relative to the body axes, Eq. (23)."""
-    _, n, w = boom_axes(boom)
-    phis = mode_placeholders(boom)
-    return sum(
-        (f * (pv * n + pw * w) for f, pv, pw in zip(phis, boom.pvs, boom.pws, strict=True)),
-        sp.zeros(3, 1),
-    )
+    return _modal_field(boom, boom.pvs, boom.pws)
 
 
 def boom_tip_position(boom) -> sp.Matrix:

@@ -33,7 +33,7 @@ MODELS = (ModelDescription(n_booms=3), ModelDescription(n_booms=4))
 
 def angles_line(model: ModelDescription) -> str:
     """Where the audit shows and compares the forms."""
-    if model.n_booms == 3:
+    if model.is_report:
         return (
             "Both forms are shown, and compared, at the report's boom angles β = 0°, 120°, 240° "
             "with every boom in the spacecraft plane (γ = 0), trigonometry simplified; steps "
@@ -51,8 +51,7 @@ def audit_markdown(model: ModelDescription, d=None) -> str:
 
 
 def audit_path(root: Path, model: ModelDescription) -> Path:
-    report = (model.n_booms, model.modes_per_boom) == (3, 1)
-    return root / "derivation.md" if report else root / model.name / "derivation.md"
+    return root / "derivation.md" if model.is_report else root / model.name / "derivation.md"
 
 
 def write_model(root: Path, model: ModelDescription, with_audit: bool = True) -> list[Path]:

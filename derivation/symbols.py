@@ -66,6 +66,11 @@ class ModelDescription:
         return f"booms{self.n_booms}" if m == 1 else f"booms{self.n_booms}m{m}"
 
     @property
+    def is_report(self) -> bool:
+        """The report's own model (three booms, one mode): the one its printed forms are for."""
+        return (self.n_booms, self.modes_per_boom) == (3, 1)
+
+    @property
     def n_q(self) -> int:
         return 2 * self.n_booms * self.modes_per_boom
 
