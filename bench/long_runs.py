@@ -20,11 +20,12 @@ at the longest run (< 400 MB), and the ``make simulate``-like wall time: the med
 Peak RSS: ``ru_maxrss`` of each child from ``os.wait4`` (the child's own rusage, unlike
 ``RUSAGE_CHILDREN``, which is the largest of all children so far); without ``os.wait4``,
 ``/usr/bin/time -f %M`` if present; else not shown. A run that writes its files also starts
-helper processes that draw the plots (two on a machine of two cores or more); their peak RSS
-(the same for any run length: they hold only the plots' min/max envelope) is measured once, as
-the largest child of a fresh process that runs one ``lzeebe.simulate(..., out=...)``, and the
-memory target is checked against the run's own peak plus twice that (an upper bound: the
-helpers' peaks and the run's need not coincide).
+a helper process that draws the plots (and forks once, on a machine of two cores or more, so
+that two processes draw); their peak RSS (the same for any run length: they hold only the
+plots' min/max envelope) is measured once, as the largest descendant of a fresh process that
+runs one ``lzeebe.simulate(..., out=...)``, and the memory target is checked against the run's
+own peak plus twice that (an upper bound: the drawing processes' peaks and the run's need not
+coincide, and a fork shares its pages with the helper).
 Benchmarks print figures; never tests.
 """
 

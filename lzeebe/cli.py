@@ -137,6 +137,10 @@ def _user_errors():
 
 
 def _simulate(args) -> int:
+    if not args.no_plots:  # the plots' helper warms up while the imports and the scenario load
+        from lzeebe.runtime import plot_process
+
+        plot_process.start_early()
     import lzeebe
 
     overrides = list(args.set)
@@ -145,7 +149,9 @@ def _simulate(args) -> int:
     try:
         sc = lzeebe.load_scenario(args.scenario, overrides)
         out = Path(args.out) if args.out else Path("runs") / sc.name
-        run = lzeebe.simulate(sc, out=out, progress=not args.quiet, quiet=args.quiet)
+        run = lzeebe.simulate(
+            sc, out=out, progress=not args.quiet, quiet=args.quiet, plots=not args.no_plots
+        )
     except _user_errors() as exc:
         print(f"lzeebe simulate: {exc}", file=sys.stderr)
         return 2
@@ -301,6 +307,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="override a scenario key (repeatable)",
     )
     s.add_argument("--quiet", action="store_true", help="no progress bar, no chatter")
+    s.add_argument(
+        "--no-plots", action="store_true", help="write the table and summary only, no PNG plots"
+    )
     s.set_defaults(func=_simulate)
     st = sub.add_parser("study", help="a capture study: many runs over sampled injections, on Dask")
     st.add_argument("study", help="study TOML file (../shared/spec/study.md)")

@@ -3,19 +3,12 @@
 
 Plots are drawn on :class:`matplotlib.figure.Figure` objects directly (no pyplot, no global
 backend state), so this is safe to call from worker threads; matplotlib is imported lazily.
-
-:class:`PlotHelpers` draws them in separate Python processes that start with the run: importing
-matplotlib costs about as much as a short run's integration, and there it is done on another core
-while the run integrates.
+A run draws them in a helper process (:mod:`lzeebe.runtime.plot_process`).
 """
 
 from __future__ import annotations
 
 import math
-import os
-import pickle
-import subprocess
-import sys
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -23,7 +16,7 @@ import numpy as np
 
 from .outputs import _as_table, _atomic_write
 
-__all__ = ["PLOT_FILES", "Envelope", "PlotHelpers", "plot_envelope", "plot_run"]
+__all__ = ["PLOT_FILES", "Envelope", "plot_envelope", "plot_run"]
 
 #: File names written by :func:`plot_run`, in the order it returns them.
 PLOT_FILES = ("angles.png", "angular_velocity.png", "tip_deflections.png", "jacobi.png")
@@ -368,12 +361,8 @@ def plot_envelope(
 
 
 # --------------------------------------------------------------------------------------------
-# Drawing in a helper process
+# Warming up (in the helper process of plot_process)
 # --------------------------------------------------------------------------------------------
-
-# The helper's whole program: ignore Ctrl-C (the run decides what happens on it), import
-# matplotlib at once, then wait for one job on stdin.
-_HELPER = "from lzeebe.runtime.plots import _helper_main; _helper_main()"
 
 
 def _warm_matplotlib() -> None:
@@ -389,136 +378,3 @@ def _warm_matplotlib() -> None:
     axes[0].set_ylabel(r"$\theta_1$ [deg]")
     p.legend(axes[0])
     fig.savefig(io.BytesIO(), format="png", dpi=20, pil_kwargs={"compress_level": 3})
-
-
-def _helper_main() -> None:
-    """A helper process: matplotlib imported while the run integrates, then one job read from
-    stdin, ``((out_dir, name, envelope, orbital_period_s, shadow_intervals), files)`` pickled,
-    drawn by :func:`plot_envelope`; the paths written (pickled) to stdout. Nothing to read (the
-    run ended without plots): exit quietly."""
-    import signal
-
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    _warm_matplotlib()
-    job = sys.stdin.buffer.read()
-    if not job:
-        return
-    args, files = pickle.loads(job)
-    paths = plot_envelope(*args, files=files)
-    sys.stdout.buffer.write(pickle.dumps([str(p) for p in paths]))
-
-
-#: The plots drawn together, by one helper each: the two of a layout share a figure.
-_GROUPS = (PLOT_FILES[:2], PLOT_FILES[2:])
-
-
-class PlotHelpers:
-    """The four run plots drawn by helper Python processes that start when this object is made
-    (at the start of a run), so that matplotlib's import overlaps the integration: two helpers
-    (angles and rates; tips and Jacobi integral) that draw at the same time where there are two
-    cores or more, else one.
-
-    :meth:`draw` hands them what :func:`plot_envelope` takes and waits for the files. Whatever
-    goes wrong with a helper (it cannot start, dies, or fails), its plots are drawn in this
-    process instead, so that a plotting error is raised here and no plot is lost to a helper.
-    :meth:`close` ends helpers that were not used. The helpers are in sessions of their own, so
-    a Ctrl-C at the terminal reaches only the run. ::
-
-        helpers = PlotHelpers()                                 # as the run starts
-        ...                                                     # integrate, filling an Envelope
-        paths = helpers.draw(out, "case1", envelope, period_s, shadows)
-    """
-
-    def __init__(self, processes: int | None = None) -> None:
-        if processes is None:
-            processes = 2 if (os.cpu_count() or 1) >= 2 else 1
-        groups = _GROUPS if processes >= 2 else (PLOT_FILES,)
-        self._helpers = [(files, _start_helper()) for files in groups]
-
-    def draw(
-        self,
-        out_dir: Path,
-        name: str,
-        envelope: Envelope,
-        orbital_period_s: float,
-        shadow_intervals: Sequence[tuple[float, float]],
-    ) -> list[Path]:
-        """The plots of :func:`plot_envelope`, drawn by the helpers (or here, where one failed);
-        their paths in the order of PLOT_FILES."""
-        args = (Path(out_dir), str(name), envelope, float(orbital_period_s), list(shadow_intervals))
-        helpers, self._helpers = self._helpers, []
-        # every helper gets its job before any is waited for: they draw at the same time
-        sent = [(files, proc, _send(proc, pickle.dumps((args, files)))) for files, proc in helpers]
-        drawn: dict[str, Path] = {}
-        for files, proc, ok in sent:
-            paths = _collect(proc) if ok else None
-            if paths is None or [p.name for p in paths] != list(files):
-                paths = plot_envelope(*args, files=files)
-            drawn.update((p.name, p) for p in paths)
-        return [drawn[f] for f in PLOT_FILES]
-
-    def close(self) -> None:
-        """End the helpers without drawing (a no-op after :meth:`draw`)."""
-        helpers, self._helpers = self._helpers, []
-        for _, proc in helpers:
-            if proc is not None:
-                proc.kill()
-                _end(proc)
-
-    def __del__(self) -> None:
-        self.close()
-
-
-def _start_helper() -> subprocess.Popen | None:
-    try:
-        return subprocess.Popen(
-            [sys.executable, "-c", _HELPER],
-            stdin=subprocess.PIPE,
-            stdout=subprocess.PIPE,
-            stderr=subprocess.DEVNULL,  # a failure is drawn again here, where it is raised
-            start_new_session=True,
-        )
-    except OSError:
-        return None
-
-
-def _send(proc: subprocess.Popen | None, job: bytes) -> bool:
-    """Write the job to the helper (blocks until it has finished warming up and reads it)."""
-    if proc is None:
-        return False
-    try:
-        proc.stdin.write(job)
-        proc.stdin.close()
-        return True
-    except OSError:  # it died: a broken pipe
-        _end(proc)
-        return False
-
-
-def _collect(proc: subprocess.Popen) -> list[Path] | None:
-    """The helper's paths, or None if it failed."""
-    try:
-        out = proc.stdout.read()
-        proc.wait()
-        if proc.returncode == 0 and out:
-            return [Path(p) for p in pickle.loads(out)]
-    except (OSError, pickle.PickleError, EOFError, ValueError):
-        pass
-    finally:
-        _end(proc)
-    return None
-
-
-def _end(proc: subprocess.Popen) -> None:
-    """Close the helper's pipes and make sure it has exited."""
-    for pipe in (proc.stdin, proc.stdout):
-        if pipe is not None and not pipe.closed:
-            try:
-                pipe.close()
-            except OSError:
-                pass
-    try:
-        proc.wait(timeout=5)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.wait()

@@ -18,13 +18,15 @@ from pathlib import Path
 
 import numpy as np
 
-from . import outputs, plots
+from . import outputs
 from .cvodes import Cvodes
 from .dop853 import Dop853
 from .dop853 import available as dop853_available
 from .initial import initial_state
 from .integrators import Integration, Integrator, RK4Gill
 from .loader import Model, load_model
+from .plot_process import PlotHelpers
+from .plots import PLOT_FILES, Envelope, plot_envelope
 from .scenario import load_scenario
 from .schedule import SunlitSchedule
 from .sections import RunSection, Scenario
@@ -155,7 +157,7 @@ class _Outputs:
         self.blocks = TrajectoryBlocks(craft, model)
         self.columns = self.blocks.columns
         self.acc = SummaryAccumulator(model)
-        self.envelope = plots.Envelope(self.columns, schedule.t_end_s)
+        self.envelope = Envelope(self.columns, schedule.t_end_s)
         self.writer = None
         if out is not None:
             self.writer = outputs.TrajectoryCsvWriter(out / "trajectory.csv", self.columns)
@@ -273,8 +275,9 @@ class Run:
         out = writable_folder(out)
         if self.in_memory is None and self.folder is not None:
             if out.resolve() != self.folder.resolve():
-                for name in ("params.json", "trajectory.csv", *plots.PLOT_FILES):
-                    shutil.copy2(self.folder / name, out / name)
+                for name in ("params.json", "trajectory.csv", *PLOT_FILES):
+                    if (self.folder / name).exists():  # the plots, unless it ran without
+                        shutil.copy2(self.folder / name, out / name)
                 outputs.atomic_write_json(out / "summary.json", self.summary)
             return out
         w0 = time.perf_counter()
@@ -282,7 +285,7 @@ class Run:
         outputs.write_trajectory_csv(out / "trajectory.csv", self.columns, self.array)
         csv_wall = time.perf_counter() - w0
         w0 = time.perf_counter()
-        envelope = plots.Envelope.of_table(self.columns, self.array)
+        envelope = Envelope.of_table(self.columns, self.array)
         _plot(self, out, envelope)
         plot_wall = time.perf_counter() - w0
         self.summary.update(
@@ -297,14 +300,14 @@ class Run:
         return out
 
 
-def _plot(run: Run, out: Path, envelope, helper: plots.PlotHelpers | None = None) -> None:
+def _plot(run: Run, out: Path, envelope, helper: PlotHelpers | None = None) -> None:
     t_last = float(run.summary["t_end_s"])
     shown = [iv for iv in run.schedule.intervals_until(t_last) if iv[0] <= t_last]
     args = (out, run.scenario.name, envelope, run.spacecraft.orbital_period_s, shown)
     if helper is not None:
         helper.draw(*args)
     else:
-        plots.plot_envelope(*args)
+        plot_envelope(*args)
 
 
 def _progress_bar(sc: Scenario, craft: Spacecraft, t_end: float):
@@ -336,6 +339,7 @@ def simulate(
     integrator: Integrator | None = None,
     quiet: bool = True,
     keep: bool = False,
+    plots: bool = True,
 ) -> Run:
     """Integrate a scenario and return the :class:`Run`.
 
@@ -351,6 +355,8 @@ def simulate(
     integrator: an :class:`lzeebe.Cvodes`, :class:`lzeebe.Dop853` or :class:`lzeebe.RK4Gill` to
         use instead of the one the scenario's [run] section names.
     quiet: silence CVODES's own warnings (on by default; the CLI turns it off without --quiet).
+    plots: with ``out``, draw the four plots at the end (default True; False writes only the
+        table, params.json and summary.json).
 
     The run stops early, keeping every instant reached, on Ctrl-C, an integrator failure or the
     Euler form nearing θ1 = ±90°: ``run.summary["finished"]`` is then False and
@@ -364,8 +370,9 @@ def simulate(
     t_start = time.perf_counter()
     out = writable_folder(out) if out is not None else None
     keep = True if out is None else bool(keep)  # in memory, the table is all there is
-    # The plots' processes start now, so that they import matplotlib while the run integrates.
-    helper = plots.PlotHelpers() if out is not None else None
+    # The plots' helper starts now (or took the one the command line started), so that it imports
+    # matplotlib while the run integrates.
+    helper = PlotHelpers() if out is not None and plots else None
     try:
         return _simulate(scenario, out, progress, integrator, quiet, keep, t_start, helper)
     finally:
@@ -410,9 +417,11 @@ def _simulate(scenario, out, progress, integrator, quiet, keep, t_start, helper)
         summary["output_wall_s"] = result.sink_wall_s
         summary["total_wall_s"] = summary["compute_wall_s"]
         return run
-    w0 = time.perf_counter()
-    _plot(run, out, sink.envelope, helper)
-    plot_wall = time.perf_counter() - w0
+    plot_wall = 0.0
+    if helper is not None:
+        w0 = time.perf_counter()
+        _plot(run, out, sink.envelope, helper)
+        plot_wall = time.perf_counter() - w0
     summary.update(
         {
             "csv_wall_s": sink.csv_wall_s,

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from lzeebe.runtime import plots
+from lzeebe.runtime import plot_process, plots
+from lzeebe.runtime.plot_process import PlotHelpers
 from lzeebe.runtime.trajectory import trajectory_columns
 
 PERIOD = 5990.0
@@ -64,12 +65,14 @@ def test_the_second_figure_of_a_layout_reuses_the_first():
 
 
 @pytest.mark.parametrize("processes", [1, 2])
-def test_the_helpers_draw_what_this_process_draws(tmp_path, processes):
+def test_the_helper_draws_what_this_process_draws(tmp_path, processes):
     cols, data = table(5000)
     envelope = plots.Envelope.of_table(cols, data)
-    helpers = plots.PlotHelpers(processes)
-    assert len(helpers._helpers) == processes
+    helpers = PlotHelpers(processes)
+    assert len(helpers.groups) == processes  # two: the helper and a fork of it draw at once
+    proc = helpers.process
     by_helpers = helpers.draw(tmp_path / "helpers", "run", envelope, PERIOD, SHADOWS)
+    assert proc.returncode == 0  # it drew them all, nothing was drawn here instead
     here = plots.plot_envelope(tmp_path / "here", "run", envelope, PERIOD, SHADOWS)
     assert [p.name for p in by_helpers] == list(plots.PLOT_FILES)
     for a, b in zip(by_helpers, here, strict=True):
@@ -80,30 +83,57 @@ def test_the_helpers_draw_what_this_process_draws(tmp_path, processes):
 def test_the_plots_of_a_helper_that_died_are_drawn_here(tmp_path):
     cols, data = table(100)
     envelope = plots.Envelope.of_table(cols, data)
-    helpers = plots.PlotHelpers(2)
-    (_, dead), (_, alive) = helpers._helpers
-    dead.kill()  # one helper died before the run ended
-    dead.wait()
+    helpers = PlotHelpers(2)
+    helpers.process.kill()  # the helper died before the run ended
+    helpers.process.wait()
     paths = helpers.draw(tmp_path, "run", envelope, PERIOD, SHADOWS)
     assert [p.name for p in paths] == list(plots.PLOT_FILES)
     assert all(p.stat().st_size > 1000 for p in paths)
-    assert alive.returncode == 0  # the other drew its two
+
+
+def test_a_group_whose_fork_failed_is_drawn_by_the_helper(tmp_path):
+    """In the helper: a forked drawing that fails (here: its folder cannot be written, the
+    helper's own can) is drawn again by the helper, after its own."""
+    cols, data = table(100)
+    envelope = plots.Envelope.of_table(cols, data)
+    args = (tmp_path, "run", envelope, PERIOD, SHADOWS)
+    groups = (plots.PLOT_FILES[:2], plots.PLOT_FILES[2:])
+    pid, fd = plot_process._fork_drawing((tmp_path / "file", *args[1:]), groups[1])
+    (tmp_path / "file").write_text("not a folder")
+    assert plot_process._fork_result(pid, fd) is None  # the child failed, and said so
+    paths = plot_process._draw_groups(args, groups)
+    assert [p.name for p in paths] == list(plots.PLOT_FILES)
 
 
 def test_a_plotting_error_is_raised_here_not_lost_in_a_helper(tmp_path):
     cols, data = table(10)
     envelope = plots.Envelope.of_table(cols, data)
-    helpers = plots.PlotHelpers()
+    helpers = PlotHelpers()
     with pytest.raises(ValueError, match="orbital_period_s"):
         helpers.draw(tmp_path, "run", envelope, -1.0, [])
 
 
-def test_close_ends_unused_helpers():
-    helpers = plots.PlotHelpers(2)
-    procs = [proc for _, proc in helpers._helpers]
+def test_close_ends_an_unused_helper():
+    helpers = PlotHelpers(2)
+    proc = helpers.process
     helpers.close()
-    assert all(proc.poll() is not None for proc in procs)
+    assert proc.poll() is not None
     helpers.close()  # twice is fine
+
+
+def test_a_helper_started_early_is_the_one_the_next_run_takes():
+    plot_process.start_early()
+    early = plot_process._early[0]
+    helpers = PlotHelpers()
+    assert helpers.process is early and not plot_process._early
+    helpers.close()
+    early.wait()
+    plot_process.start_early()
+    plot_process._early[0].kill()  # one that died is not taken: a new one starts
+    helpers = PlotHelpers()
+    assert helpers.process is not None and helpers.process.poll() is None
+    assert not plot_process._early
+    helpers.close()
 
 
 def test_plot_envelope_draws_a_subset_and_refuses_an_unknown_name(tmp_path):
@@ -123,9 +153,19 @@ def test_the_helper_imports_no_more_than_the_plots_need(tmp_path):
 
     code = (
         "import sys\n"
-        "import lzeebe.runtime.plots\n"
+        "import lzeebe.runtime.plots, lzeebe.runtime.plot_process\n"
         "heavy = ('scipy', 'casadi', 'sympy', 'pandas', 'lzeebe.runtime.run')\n"
         "print([m for m in heavy if m in sys.modules])\n"
     )
     out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_the_command_line_can_start_the_helper_before_numpy_is_imported():
+    """``lzeebe simulate`` starts the helper first, so that it warms up while the command line
+    imports NumPy, SciPy and CasADi: plot_process needs only the standard library."""
+    import subprocess
+
+    code = "import sys\nimport lzeebe.runtime.plot_process\nprint('numpy' in sys.modules)\n"
+    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
+    assert out.stdout.strip() == "False"

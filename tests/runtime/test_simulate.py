@@ -122,27 +122,15 @@ class Saved:
         return self.params["derived"]["orbital_rate_rad_s"]
 
 
-def run_case(tmp_path: Path, case: str, overrides=(), tag: str = "run") -> Saved:
+def run_case(tmp_path: Path, case: str, overrides=(), tag: str = "run", plots=True) -> Saved:
     scenario = lzeebe.load_scenario(SCENARIOS / f"{case}.toml", list(overrides))
     out = tmp_path / tag
-    return Saved(out, lzeebe.simulate(scenario, out=out))
+    return Saved(out, lzeebe.simulate(scenario, out=out, plots=plots))
 
 
-class _NoPlots:
-    """Stands in for the plots' helpers: starts nothing, draws nothing."""
-
-    def draw(self, *args, **kw):
-        return []
-
-    def close(self):
-        pass
-
-
-@pytest.fixture
-def no_plots(monkeypatch):
-    """Skip the plots (two helper processes and about a second a run) in tests that only read
-    the numbers."""
-    monkeypatch.setattr(plots, "PlotHelpers", _NoPlots)
+def run_numbers(tmp_path: Path, case: str, overrides=(), tag: str = "run") -> Saved:
+    """A run into a folder without its plots, for tests that read only the numbers."""
+    return run_case(tmp_path, case, overrides, tag, plots=False)
 
 
 def expected_output_times(t_end: float, step: float) -> np.ndarray:
@@ -331,8 +319,8 @@ def test_simulate_without_out_writes_nothing_and_its_table_is_what_save_writes(
 # --------------------------------------------------------------------------------------------
 
 
-def test_jacobi_integral_is_conserved_without_radiation_damping_and_axial_force(tmp_path, no_plots):
-    run = run_case(
+def test_jacobi_integral_is_conserved_without_radiation_damping_and_axial_force(tmp_path):
+    run = run_numbers(
         tmp_path,
         "case2b",
         [*CONSERVATIVE, *TUMBLE, "run.rtol=1e-11", "run.atol=1e-13", "run.orbits=1"],
@@ -352,8 +340,8 @@ def test_jacobi_integral_is_conserved_without_radiation_damping_and_axial_force(
     assert np.ptp(run["q1"]) > 0.1 and np.ptp(run["q1_rate"]) > 1e-3
 
 
-def test_jacobi_integral_decreases_with_damping(tmp_path, no_plots):
-    run = run_case(
+def test_jacobi_integral_decreases_with_damping(tmp_path):
+    run = run_numbers(
         tmp_path,
         "case2b",
         [
@@ -374,9 +362,9 @@ def test_jacobi_integral_decreases_with_damping(tmp_path, no_plots):
     assert h[0] - h[-1] > 1e-5 * h0  # the damping does dissipate
 
 
-def test_euler_and_quaternion_forms_give_the_same_motion(tmp_path, no_plots):
-    e = run_case(tmp_path, "case2b", ["run.orbits=0.5", 'run.attitude="euler"'], "euler")
-    q = run_case(tmp_path, "case2b", ["run.orbits=0.5", 'run.attitude="quaternion"'], "quat")
+def test_euler_and_quaternion_forms_give_the_same_motion(tmp_path):
+    e = run_numbers(tmp_path, "case2b", ["run.orbits=0.5", 'run.attitude="euler"'], "euler")
+    q = run_numbers(tmp_path, "case2b", ["run.orbits=0.5", 'run.attitude="quaternion"'], "quat")
     assert e.summary["finished"] and q.summary["finished"]
     assert e.summary["attitude"] == "euler" and q.summary["attitude"] == "quaternion"
     np.testing.assert_array_equal(e.t, q.t)
@@ -387,10 +375,8 @@ def test_euler_and_quaternion_forms_give_the_same_motion(tmp_path, no_plots):
     assert np.max(np.abs(e["jacobi_J"] - q["jacobi_J"])) < 1e-9 * np.max(np.abs(q["jacobi_J"]))
 
 
-def test_case1_body_stays_inertially_fixed_so_theta3_runs_at_minus_the_orbital_rate(
-    tmp_path, no_plots
-):
-    run = run_case(tmp_path, "case1", ["run.duration_s=500"])
+def test_case1_body_stays_inertially_fixed_so_theta3_runs_at_minus_the_orbital_rate(tmp_path):
+    run = run_numbers(tmp_path, "case1", ["run.duration_s=500"])
     t, th3, omega = run.t[1:], run["theta3_rad"][1:], run.omega_orbit
     assert np.all(run["in_shadow"] == 1.0)  # the first 500 s are in the Earth's shadow
     # equations.md section 8: θ3 first grows in magnitude at the orbital rate; the orbital axes
@@ -431,8 +417,8 @@ def _shadow_reference(params: dict, t: np.ndarray) -> np.ndarray:
     return (along > 0) & (across < o["earth_radius_m"])
 
 
-def test_in_shadow_column_follows_the_cylindrical_shadow(tmp_path, no_plots):
-    run = run_case(tmp_path, "case1", ["run.orbits=2.2"])
+def test_in_shadow_column_follows_the_cylindrical_shadow(tmp_path):
+    run = run_numbers(tmp_path, "case1", ["run.orbits=2.2"])
     dark = run["in_shadow"]
     assert dark[0] == 1.0  # case 1 starts in the Earth's shadow
     want = _shadow_reference(run.params, run.t)
@@ -450,8 +436,8 @@ def test_in_shadow_column_follows_the_cylindrical_shadow(tmp_path, no_plots):
     assert np.max(np.abs(run["theta1_rad"][~before])) > 1e-6
 
 
-def test_shadow_none_never_reports_shadow(tmp_path, no_plots):
-    run = run_case(tmp_path, "case1", ["run.orbits=0.3", 'environment.shadow="none"'])
+def test_shadow_none_never_reports_shadow(tmp_path):
+    run = run_numbers(tmp_path, "case1", ["run.orbits=0.3", 'environment.shadow="none"'])
     assert not np.any(run["in_shadow"]) and run.summary["shadow_entries"] == 0
     assert np.max(np.abs(run["theta1_rad"])) > 1e-6  # the Sun pushes from t = 0
 
@@ -532,8 +518,8 @@ def test_integrator_failure_is_reported_and_keeps_what_was_computed(tmp_path, mo
     assert f"{t0:.6g}" in reason and f"{t1:.6g}" in reason  # names the failing stretch
 
 
-def test_euler_form_stops_near_theta1_90_degrees_and_keeps_its_rows(tmp_path, no_plots):
-    run = run_case(
+def test_euler_form_stops_near_theta1_90_degrees_and_keeps_its_rows(tmp_path):
+    run = run_numbers(
         tmp_path,
         "case2b",
         [
@@ -556,7 +542,7 @@ def test_euler_form_stops_near_theta1_90_degrees_and_keeps_its_rows(tmp_path, no
     # the roll rate was 0.5°/s from θ1 = 0: the stop comes at about 85°/0.5°/s
     assert 120.0 < s["t_end_s"] < 240.0
     # the same start in the quaternion form tumbles through θ1 = 90° without complaint
-    q = run_case(
+    q = run_numbers(
         tmp_path,
         "case2b",
         ['initial.frame="orbital"', "initial.theta_rate_deg_s=[0.5, 0, 0]", "run.orbits=0.1"],
@@ -570,10 +556,10 @@ def test_euler_form_stops_near_theta1_90_degrees_and_keeps_its_rows(tmp_path, no
 
 
 @pytest.mark.slow
-def test_euler_form_stops_cleanly_even_when_the_integrator_fails_later(tmp_path, no_plots):
+def test_euler_form_stops_cleanly_even_when_the_integrator_fails_later(tmp_path):
     # 2°/s of roll passes 85° after about 45 s; the flexible model then runs away (the roll rate
     # is above the booms' frequency) and CVODES gives up near t = 680 s, in the first segment.
-    run = run_case(
+    run = run_numbers(
         tmp_path,
         "case2b",
         [
@@ -589,8 +575,8 @@ def test_euler_form_stops_cleanly_even_when_the_integrator_fails_later(tmp_path,
     assert len(run.t) > 3 and np.all(np.abs(run["theta1_rad"]) <= math.radians(85.0))
 
 
-def test_rk4_gill_euler_form_stops_near_theta1_90_degrees(tmp_path, no_plots):
-    run = run_case(
+def test_rk4_gill_euler_form_stops_near_theta1_90_degrees(tmp_path):
+    run = run_numbers(
         tmp_path,
         "case2b",
         [
@@ -608,7 +594,7 @@ def test_rk4_gill_euler_form_stops_near_theta1_90_degrees(tmp_path, no_plots):
     assert np.max(np.abs(run["theta1_rad"][:-1])) <= math.radians(85.0)
 
 
-def test_rk4_gill_interrupted_run_leaves_a_partial_result(tmp_path, monkeypatch, no_plots):
+def test_rk4_gill_interrupted_run_leaves_a_partial_result(tmp_path, monkeypatch):
     real = rk4gill.integrate
 
     def interrupted(rhs, *args, **kwargs):
@@ -624,7 +610,7 @@ def test_rk4_gill_interrupted_run_leaves_a_partial_result(tmp_path, monkeypatch,
 
     monkeypatch.setattr(rk4gill, "integrate", interrupted)
     try:
-        run = run_case(tmp_path, "case2b", ["run.orbits=0.05", 'run.integrator="rk4-gill"'])
+        run = run_numbers(tmp_path, "case2b", ["run.orbits=0.05", 'run.integrator="rk4-gill"'])
     except KeyboardInterrupt:
         out = tmp_path / "run"
         left = sorted(p.name for p in out.iterdir()) if out.exists() else []
@@ -668,6 +654,21 @@ def test_cli_quiet_prints_nothing_on_a_good_run(tmp_path):
     assert "Traceback" not in res.stderr and "\r" not in res.stderr
     assert "orbit" not in res.stderr and "wrote" not in res.stderr
     assert json.loads((out / "summary.json").read_text())["finished"] is True
+
+
+def test_cli_no_plots_writes_the_table_and_summary_only(tmp_path):
+    out = tmp_path / "bare"
+    res = run_cli(SCENARIOS / "case2b.toml", "--out", out, "--orbits", "0.02", "--no-plots")
+    assert res.returncode == 0, res.stderr
+    assert sorted(p.name for p in out.iterdir()) == [
+        "params.json",
+        "summary.json",
+        "trajectory.csv",
+    ]
+    run = lzeebe.read_run(out)
+    assert run.finished and run.summary["plot_wall_s"] == 0.0
+    saved = run.save(tmp_path / "copy")  # a copy of a run without plots has none either
+    assert not any(p.suffix == ".png" for p in saved.iterdir())
 
 
 def test_cli_overrides_take_effect(tmp_path):
@@ -790,7 +791,7 @@ def test_unwritable_output_folder_is_refused_before_anything_is_integrated(
 
 
 @pytest.mark.slow  # compiles generated/booms4 on a cold cache
-def test_four_booms_give_columns_that_follow_the_count(tmp_path, no_plots):
+def test_four_booms_give_columns_that_follow_the_count(tmp_path):
     text = (SCENARIOS / "case2b.toml").read_text()
     first, env = text.index("[[booms]]"), text.index("[environment]")
     boom = text[first : text.index("[[booms]]", first + 1)]
@@ -804,7 +805,7 @@ def test_four_booms_give_columns_that_follow_the_count(tmp_path, no_plots):
     scenario = lzeebe.load_scenario(
         path, ["run.duration_s=100", f"initial.q={q0}", f"initial.q_rate={[0] * 8}"]
     )
-    run = Saved(tmp_path / "out", lzeebe.simulate(scenario, out=tmp_path / "out"))
+    run = Saved(tmp_path / "out", lzeebe.simulate(scenario, out=tmp_path / "out", plots=False))
     assert run.columns == lzeebe.trajectory_columns(4)
     assert list(run.run.table.columns) == run.columns
     assert run.columns[7:15] == [f"q{k}" for k in range(1, 9)]
@@ -820,10 +821,10 @@ def test_four_booms_give_columns_that_follow_the_count(tmp_path, no_plots):
 
 
 @pytest.mark.parametrize("case", ["case2a", "case2b"])
-def test_rk4_gill_agrees_with_cvodes(tmp_path, no_plots, case):
+def test_rk4_gill_agrees_with_cvodes(tmp_path, case):
     common = ["run.orbits=0.05", "run.rk4_step_s=1", 'run.integrator="cvodes"']
-    cv = run_case(tmp_path, case, common, "cvodes")
-    rk = run_case(tmp_path, case, [*common, 'run.integrator="rk4-gill"'], "rk4")
+    cv = run_numbers(tmp_path, case, common, "cvodes")
+    rk = run_numbers(tmp_path, case, [*common, 'run.integrator="rk4-gill"'], "rk4")
     assert rk.summary["integrator"] == "rk4-gill" and cv.summary["integrator"] == "cvodes"
     assert rk.summary["finished"] and rk.summary["stopped_reason"] is None
     assert rk.summary["steps"] > 0 and rk.summary["rhs_evaluations"] > rk.summary["steps"]
@@ -836,7 +837,7 @@ def test_rk4_gill_agrees_with_cvodes(tmp_path, no_plots, case):
     assert np.max(np.abs(cv.block(GROUPS["q_rate"]))) > 1e-4
 
 
-def test_rk4_gill_fixed_step_takes_that_step_with_four_evaluations_each(tmp_path, no_plots):
+def test_rk4_gill_fixed_step_takes_that_step_with_four_evaluations_each(tmp_path):
     # 300 s inside case 2B's first shadow interval: no switch to land on, so every step is h
     sc = lzeebe.load_scenario(SCENARIOS / "case2b.toml", ["run.duration_s=300"])
     assert lzeebe.SunlitSchedule.for_spacecraft(lzeebe.Spacecraft.from_scenario(sc)).switches == []
