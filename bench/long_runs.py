@@ -275,7 +275,9 @@ def plot_helper_rss_mb() -> float | None:
     return rss_mb(int(last[0])) if last and last[0].isdigit() else None
 
 
-def print_targets(rows: dict, make_walls: list, helper_rss: float | None) -> None:
+def print_targets(
+    rows: dict, make_walls: list, helper_rss: float | None, summaries: list[dict]
+) -> None:
     """Per integrator: per-orbit cost, longest vs shortest run, and peak RSS at the longest;
     then the `make simulate`-like wall time."""
     print("\ntargets:")
@@ -307,6 +309,17 @@ def print_targets(rows: dict, make_walls: list, helper_rss: float | None) -> Non
         f"{len(make_walls)} processes {med:.2f} s (min {min(make_walls):.2f}, max "
         f"{max(make_walls):.2f}) — ≤ {TARGET_MAKE_SIMULATE_S:g} s: "
         f"{verdict(med <= TARGET_MAKE_SIMULATE_S)}"
+    )
+    total, integ, output = (
+        statistics.median(float(s[k]) for s in summaries)
+        for k in ("total_wall_s", "integration_wall_s", "output_wall_s")
+    )
+    print(
+        f"    the same runs' summary.json (from the call of lzeebe.simulate, the process's start-up"
+        f" and imports not in it), medians: total_wall_s {total:.2f} s — ≤ "
+        f"{TARGET_MAKE_SIMULATE_S:g} s: {verdict(total <= TARGET_MAKE_SIMULATE_S)}; "
+        f"output_wall_s {output:.2f} s against integration_wall_s {integ:.2f} s — output below "
+        f"integration: {verdict(output < integ)}"
     )
 
 
@@ -342,17 +355,19 @@ def main(argv=None):
             rows[label].append(Row(label, n, runs))
             print_row(rows[label][-1])
     make_cmd = [*lzeebe_command(), "simulate", "case1", "--quiet", "--out"]
-    make_walls = []
+    make_walls, make_summaries = [], []
     for _ in range(MAKE_SIMULATE_RUNS):
         with tempfile.TemporaryDirectory(prefix="lzeebe-make-") as tmp:
             child = run_child([*make_cmd, str(Path(tmp) / "run")])
             if child.returncode != 0:
                 raise SystemExit(f"{lzeebe_cmd} simulate case1 failed:\n{child.stderr}")
             make_walls.append(child.wall_s)
+            summary = json.loads((Path(tmp) / "run" / "summary.json").read_text(encoding="utf-8"))
+            make_summaries.append(summary)
     helper_rss = plot_helper_rss_mb()
     if helper_rss is not None:
         print(f"\nthe plots' helper processes: peak RSS {helper_rss:.0f} MB (the larger)")
-    print_targets(rows, make_walls, helper_rss)
+    print_targets(rows, make_walls, helper_rss, make_summaries)
     print(
         f"\nbenchmark wall time {time.perf_counter() - w_start:.0f} s; load average "
         f"{load_average()}"

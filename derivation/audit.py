@@ -9,6 +9,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import report_forms
+from .audit_fork import audit_processes, forked_map
 from .audit_step import KINDS, AuditStep
 from .audit_steps import GROUPS
 
@@ -22,10 +23,16 @@ def report_angles(d) -> dict:
     return report_forms.report_angles(d.symbols) if d.model.report_spacecraft else {}
 
 
-def audit_steps(d) -> list[AuditStep]:
-    """Every step of the derivation ``d``, in the report's order."""
+def audit_steps(d, processes: int | None = None) -> list[AuditStep]:
+    """Every step of the derivation ``d``, in the report's order; the groups are computed by
+    ``processes`` forked processes at once (default :func:`~.audit_fork.audit_processes`), the
+    later groups (Lagrange's equations and what follows, the costliest) first."""
     at = report_angles(d)
-    return [step for group in GROUPS for step in group(d, at)]
+    processes = audit_processes() if processes is None else processes
+    groups = forked_map(
+        lambda k: GROUPS[k](d, at), len(GROUPS), processes, order=range(len(GROUPS) - 1, -1, -1)
+    )
+    return [step for group in groups for step in group]
 
 
 def findings(steps: list[AuditStep]) -> list[str]:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import sympy as sp
 
 from .audit import counts, findings
+from .audit_fork import audit_processes, forked_map
 from .audit_step import AuditStep
 
 MAX_LINE = 2000  # characters of one line outside a folded block
@@ -97,8 +98,12 @@ def step_markdown(k: int, st: AuditStep) -> list[str]:
     return lines
 
 
-def render_markdown(model, steps: list[AuditStep], angles: str) -> str:
-    """The audit document: how to read it, the summary, the findings, then every step."""
+def render_markdown(
+    model, steps: list[AuditStep], angles: str, processes: int | None = None
+) -> str:
+    """The audit document: how to read it, the summary, the findings, then every step (printed
+    by ``processes`` forked processes, default :func:`~.audit_fork.audit_processes`)."""
+    processes = audit_processes() if processes is None else processes
     n = counts(steps)
     lines = [
         f"# Derivation audit: {model.name} ({model.n_booms} booms, "
@@ -144,8 +149,10 @@ def render_markdown(model, steps: list[AuditStep], angles: str) -> str:
     lines += ["", "## Findings", ""]
     lines += [f"- {f}" for f in found] if found else ["No step differs from the report."]
     lines += ["", "## Steps", ""]
-    for k, st in enumerate(steps, 1):
-        lines += step_markdown(k, st)
+    # every step's section printed by forked processes at once (LaTeX of large expressions)
+    sections = forked_map(lambda k: step_markdown(k + 1, steps[k]), len(steps), processes)
+    for section in sections:
+        lines += section
     return "\n".join(lines) + "\n"
 
 

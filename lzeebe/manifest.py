@@ -51,6 +51,7 @@ def sha256_file(path: Path) -> str:
 # covers them; they do not change the equations, so the runtime's staleness check skips them.
 AUDIT_ONLY = (
     "audit.py",
+    "audit_fork.py",
     "audit_step.py",
     "audit_steps.py",
     "audit_geometry.py",
