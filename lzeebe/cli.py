@@ -137,9 +137,9 @@ def _user_errors():
 
 
 def _simulate(args) -> int:
-    if not args.no_plots:  # the plots' helper warms up while the imports and the scenario load
-        from lzeebe.runtime import plot_process
+    from lzeebe.runtime import plot_process
 
+    if not args.no_plots:  # the plots' helper warms up while the imports and the scenario load
         plot_process.start_early()
     import lzeebe
 
@@ -153,6 +153,7 @@ def _simulate(args) -> int:
             sc, out=out, progress=not args.quiet, quiet=args.quiet, plots=not args.no_plots
         )
     except _user_errors() as exc:
+        plot_process.stop_early()
         print(f"lzeebe simulate: {exc}", file=sys.stderr)
         return 2
     if not args.quiet:

@@ -26,7 +26,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-__all__ = ["PlotHelpers", "start_early"]
+__all__ = ["PlotHelpers", "start_early", "stop_early"]
 
 # The helper's whole program (see :func:`_helper_main`).
 _HELPER = "from lzeebe.runtime.plot_process import _helper_main; _helper_main()"
@@ -112,6 +112,14 @@ def start_early() -> None:
         proc = _start_helper()
         if proc is not None:
             _early.append(proc)
+
+
+def stop_early() -> None:
+    """End a helper :func:`start_early` started and nothing took (the command failed)."""
+    while _early:
+        proc = _early.pop()
+        proc.kill()
+        _end(proc)
 
 
 def _take_early() -> subprocess.Popen | None:

@@ -169,3 +169,11 @@ def test_the_command_line_can_start_the_helper_before_numpy_is_imported():
     code = "import sys\nimport lzeebe.runtime.plot_process\nprint('numpy' in sys.modules)\n"
     out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
     assert out.stdout.strip() == "False"
+
+
+def test_an_early_helper_nothing_took_is_stopped():
+    plot_process.start_early()
+    early = plot_process._early[0]
+    plot_process.stop_early()
+    assert early.poll() is not None and not plot_process._early
+    plot_process.stop_early()  # none left: a no-op
