@@ -10,15 +10,23 @@ from . import continuum, frames, lagrange, report_forms
 from .audit_step import compared, consistency, derived
 
 
-def lagrange_steps(d, at) -> list:
-    """The steps between T and Q*, N*, for q_1 and ω_x."""
+def _axial(d) -> dict:
+    """The axial loads a_i replaced by what they were derived to be."""
+    return dict(zip(continuum.axial_load_symbols(d.symbols), d["a_axial"], strict=True))
+
+
+def _accelerations(s) -> list:
+    return list(s.dp) + list(s.domega)
+
+
+def lagrange_q_steps(d, at) -> list:
+    """The steps between T and Q*, for q_1: (40)–(41), (45a)."""
     s = d.symbols
     potential = d["V_G"] + d["V_EL"]
-    axial = dict(zip(continuum.axial_load_symbols(s), d["a_axial"], strict=True))
+    axial = _axial(d)
     eq_q = lagrange.elastic_terms(s, d["T"], potential, d["Q_R"] + d["Q_D"], 0)
-    eq_w = lagrange.rotational_terms(s, d["T"], d["N_G"] + d["N_R"], 0)
-    acc = list(s.dp) + list(s.domega)
-    out = [
+    acc = _accelerations(s)
+    return [
         derived("(40)", "q_1: ∂L/∂q̇_1 = ∂T/∂q̇_1", eq_q["dL_dqdot"], at),
         derived("(40)", "q_1: d/dt(∂L/∂q̇_1), by the chain rule", eq_q["d_dt"], at),
         derived("(40)", "q_1: ∂L/∂q_1 = ∂T/∂q_1 − ∂V/∂q_1 (a_i held fixed)", eq_q["dL_dq"], at),
@@ -42,6 +50,15 @@ def lagrange_steps(d, at) -> list:
             d["Q_star"][0],
             at,
         ),
+    ]
+
+
+def lagrange_omega_steps(d, at) -> list:
+    """The steps between T and N*, for ω_x: (46), (52)."""
+    s = d.symbols
+    eq_w = lagrange.rotational_terms(s, d["T"], d["N_G"] + d["N_R"], 0)
+    acc = _accelerations(s)
+    return [
         derived("(46)", "ω_x: ∂T/∂ω_x", eq_w["dT_domega"], at),
         derived("(46)", "ω_x: d/dt(∂T/∂ω_x), by the chain rule", eq_w["d_dt"], at),
         derived("(46)", "ω_x: the gyroscopic term ([ω̃]∂T/∂ω)_x", eq_w["gyroscopic"], at),
@@ -66,10 +83,18 @@ def lagrange_steps(d, at) -> list:
             at,
         ),
     ]
+
+
+def lagrange_closed_steps(d, at) -> list:
+    """Q* and N* against the report's closed forms (44), (52), and the dynamic block of [A]
+    (59)."""
+    s = d.symbols
+    potential = d["V_G"] + d["V_EL"]
+    axial = _axial(d)
     q_closed = report_forms.generalized_force_44(
         s, d["J"], d["K"], potential, d["Q_R"] + d["Q_D"], d["Kstar"]
     ).xreplace(axial)
-    out += [
+    return [
         compared(
             "(40)–(44)",
             "Q*: Lagrange's equations for q, the terms free of accelerations",
@@ -107,7 +132,6 @@ def lagrange_steps(d, at) -> list:
             r"\begin{Bmatrix} Q^* \\ N^* \end{Bmatrix}",
         ),
     ]
-    return out
 
 
 def _elastic_mass(s):

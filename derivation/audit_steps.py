@@ -8,7 +8,13 @@ report's boom angles ``at`` (empty for a model the report has no forms for) and 
 from __future__ import annotations
 
 from .audit_energy import energy_steps, force_steps, gravity_torque_steps
-from .audit_equations import first_order_steps, lagrange_steps, quaternion_steps
+from .audit_equations import (
+    first_order_steps,
+    lagrange_closed_steps,
+    lagrange_omega_steps,
+    lagrange_q_steps,
+    quaternion_steps,
+)
 from .audit_geometry import boom_steps, frame_steps, mass_steps
 from .audit_orbit import orbit_steps
 
@@ -20,7 +26,9 @@ GROUPS = (
     energy_steps,
     force_steps,
     gravity_torque_steps,
-    lagrange_steps,
+    lagrange_q_steps,
+    lagrange_omega_steps,
+    lagrange_closed_steps,
     first_order_steps,
     quaternion_steps,
 )
