@@ -50,6 +50,8 @@ import scipy.sparse
 
 GAUSS_POINTS = 4  # exact for the degree-6 integrands (mass, b, geometric stiffness)
 GROUPS = ("roll/yaw (out-of-plane)", "pitch", "boom in-plane", "boom out-of-plane")  # as linearize
+ZERO_ROOT = 1e-3  # |λ|/Ω below which a free hub's eigenvalue is Hill's double root 0
+TRANSLATION = "hub translation"  # the fifth group of a free hub: c (not a label of linearize's)
 
 
 # --------------------------------------------------------------------------------------------
@@ -145,6 +147,13 @@ class Beam:
         axial = 0.5 * self.rho * (X**2 - x**2) + self.tip_mass * X
         return (self.dN.T * (self.weight * axial)) @ self.dN
 
+    def geometric_uniform(self) -> np.ndarray:
+        """K_G1 = ∫[ρ(X − x) + M] N'N'ᵀ ds: the stiffness per unit of an axial load b per unit
+        mass that is the same at every point of the boom (the moving root's, kg)."""
+        X, x = self.root_radius + self.length_m, self.root_radius + self.s
+        axial = self.rho * (X - x) + self.tip_mass
+        return (self.dN.T * (self.weight * axial)) @ self.dN
+
     def fundamental_rad_s(self) -> float:
         """ω_1 of this beam clamped at a fixed root (the reference of the damping law)."""
         lam = scipy.linalg.eigh(self.stiffness(), self.mass(), eigvals_only=True)
@@ -198,10 +207,14 @@ class Structure:
     gravity_gradient: bool
     axial: bool
     damping: bool
+    hub_mass: float | None = None  # m_h, kg: the hub translates (None: C held on the orbit)
+    root_load: bool = True  # free hub: the axial load has the root's acceleration (see above)
 
     @classmethod
-    def from_scenario(cls, sc, n_el: int) -> Structure:
-        """The scenario's hub, booms, orbit rate and switches, n_el elements per boom."""
+    def from_scenario(cls, sc, n_el: int, root_load: bool = True) -> Structure:
+        """The scenario's hub, booms, orbit rate and switches, n_el elements per boom; with
+        ``model.free_hub`` the hub translates with the mass ``hub.mass_kg``, its root load as
+        ``root_load`` says."""
         h = sc.hub.inertia_kg_m2
         hub = np.array([[h.xx, -h.xy, -h.xz], [-h.xy, h.yy, -h.yz], [-h.xz, -h.yz, h.zz]])
         beams = tuple(
@@ -225,12 +238,42 @@ class Structure:
             bool(env.gravity_gradient),
             bool(env.axial_stiffening),
             bool(env.damping),
+            float(sc.hub.mass_kg) if sc.model.free_hub else None,
+            bool(root_load),
         )
 
     @property
+    def free(self) -> bool:
+        """Whether the hub translates (three more coordinates c, last in q)."""
+        return self.hub_mass is not None
+
+    @property
+    def total_mass(self) -> float:
+        """M = m_h + Σ(ρℓ + M_tip), kg (the hub's mass 0 when it is held)."""
+        booms = sum(b.rho * b.length_m + b.tip_mass for b in self.beams)
+        return (self.hub_mass or 0.0) + booms
+
+    @property
     def n_dof(self) -> int:
-        """3 angles plus two bending directions of every beam."""
-        return 3 + sum(2 * b.ndof for b in self.beams)
+        """3 angles plus two bending directions of every beam (plus c's 3 with a free hub)."""
+        return 3 + sum(2 * b.ndof for b in self.beams) + (3 if self.free else 0)
+
+    def translation(self) -> slice:
+        """The slice of c, the hub centre's position from O in body axes (free hub only)."""
+        return slice(self.n_dof - 3, self.n_dof)
+
+    def first_moment(self, q) -> ca.SX:
+        """M r_cm = M c + Σ_i ∫R dm_i (body components; c = 0 with the hub held): the whole
+        mass's first moment about O, R = x e + v n + w k the points from C."""
+        total = self.total_mass * q[self.translation()] if self.free else ca.SX.zeros(3)
+        for beam, (e, nv, kv), (sv, sw) in zip(self.beams, self.axes, self.slices(), strict=True):
+            shape = np.vstack([beam.N, beam.N_tip])
+            masses = np.r_[beam.rho * beam.weight, beam.tip_mass]
+            x = np.r_[beam.root_radius + beam.s, beam.root_radius + beam.length_m]
+            row = ca.DM(masses @ shape).T  # ∫N dm: the first moment of each nodal value
+            total += float(masses @ x) * ca.DM(e) + (row @ q[sv]) * ca.DM(nv)
+            total += (row @ q[sw]) * ca.DM(kv)
+        return total
 
     def slices(self) -> list[tuple[slice, slice]]:
         """(v, w) slices of each boom's degrees of freedom in q (after θ1, θ2, θ3)."""
@@ -240,11 +283,12 @@ class Structure:
             k += 2 * b.ndof
         return out
 
-    def lagrangian(self) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX]:
-        """(q, q̇, L, Q): the symbols, the Lagrangian L = T − V_G − V_EI and the generalized
-        forces Q of the axial force and the damping (CasADi SX)."""
+    def lagrangian(self) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX, ca.SX]:
+        """(q, q̇, q̈, L, Q): the symbols, the Lagrangian L = T − V_G − V_EI and the generalized
+        forces Q of the axial force and the damping (CasADi SX; Q has q̈ only through the
+        moving root's acceleration in the axial load of a free hub)."""
         n = self.n_dof
-        q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
+        q, qd, qdd = ca.SX.sym("q", n), ca.SX.sym("qd", n), ca.SX.sym("qdd", n)
         theta, theta_dot = q[:3], qd[:3]
         ell = dcm(theta)
         ell_dot = ca.reshape(ca.jtimes(ca.vec(ell), theta, theta_dot), 3, 3)
@@ -256,6 +300,16 @@ class Structure:
         kinetic = 0.5 * ca.dot(omega, self.hub @ omega)
         gravity = 3 * ca.dot(la, s_hub @ la) - float(np.trace(s_hub))
         strain, forces = 0, ca.SX.zeros(n)
+        if self.free:
+            tr = self.translation()
+            pos, c_dot, c_ddot = q[tr], qd[tr], qdd[tr]  # c, ċ, c̈ (body axes)
+            v_hub = ca.cross(omega, pos) + c_dot
+            kinetic += 0.5 * self.hub_mass * ca.dot(v_hub, v_hub)
+            gravity += self.hub_mass * (3 * ca.dot(la, pos) ** 2 - ca.dot(pos, pos))
+            omega_dot = ca.jtimes(omega, ca.vertcat(q, qd), ca.vertcat(qd, qdd))
+            accel = c_ddot + 2 * ca.cross(omega, c_dot) + ca.cross(omega_dot, pos)
+            accel += ca.cross(omega, ca.cross(omega, pos))
+            root_load = om2 * (3 * ca.dot(la, pos) * la - pos) - accel  # per unit mass, at C
         for beam, (e, nv, kv), zeta, (sv, sw) in zip(
             self.beams, self.axes, self.zeta, self.slices(), strict=True
         ):
@@ -267,7 +321,11 @@ class Structure:
             v, w, v_dot, w_dot = (shape @ d for d in (dv, dw, vv, vw))
             for g in range(len(x)):  # the Gauss points of the beam, then the tip
                 r = x[g] * e + v[g] * nv + w[g] * kv  # R
+                if self.free:
+                    r = r + pos  # c + R, from O
                 v_abs = ca.cross(omega, r) + v_dot[g] * nv + w_dot[g] * kv  # ω × R + u̇
+                if self.free:
+                    v_abs = v_abs + c_dot  # ω × (c + R) + ċ + u̇
                 kinetic += 0.5 * masses[g] * ca.dot(v_abs, v_abs)
                 gravity += masses[g] * (3 * ca.dot(la, r) ** 2 - ca.dot(r, r))
             k_ei = sparse_dm(beam.stiffness())
@@ -278,12 +336,17 @@ class Structure:
                 k_g = sparse_dm(beam.geometric())
                 forces[sv] -= a * (k_g @ dv)
                 forces[sw] -= a * (k_g @ dw)
+                if self.free and self.root_load:  # the load b at every point, from C's motion
+                    b = ca.dot(e, root_load)
+                    k_g1 = sparse_dm(beam.geometric_uniform())
+                    forces[sv] -= b * (k_g1 @ dv)
+                    forces[sw] -= b * (k_g1 @ dw)
             if self.damping:
                 c = sparse_dm(2 * zeta * beam.fundamental_rad_s() * beam.mass(tip=False))
                 forces[sv] -= c @ vv
                 forces[sw] -= c @ vw
         potential = strain - (0.5 * om2 * gravity if self.gravity_gradient else 0)
-        return q, qd, kinetic - potential, forces
+        return q, qd, qdd, kinetic - potential, forces
 
 
 @dataclass(frozen=True)
@@ -297,8 +360,11 @@ class FemModes:
     tip_deflection_m: np.ndarray  # (v, w) of each tip at the equilibrium
     eigenvalues: np.ndarray  # the lowest oscillatory ones, Im > 0, by frequency (refined)
     corrections: np.ndarray  # Newton's last relative correction of each (its rounding level)
-    labels: tuple[str, ...]
-    shares: np.ndarray  # (modes, 4) kinetic-energy shares of GROUPS
+    labels: tuple[str, ...]  # from the shares of GROUPS (a free hub's translation left out)
+    shares: np.ndarray  # (modes, 4) kinetic-energy shares of GROUPS (5: + TRANSLATION, free hub)
+    hub_offset_m: np.ndarray | None = None  # free hub: c at the equilibrium (body axes)
+    mass_centre_m: np.ndarray | None = None  # free hub: r_cm at the equilibrium (orbital axes)
+    zero_roots: np.ndarray | None = None  # free hub: the eigenvalues |λ| ≤ ZERO_ROOT·Ω
 
     @property
     def omega_rad_s(self) -> np.ndarray:
@@ -308,39 +374,65 @@ class FemModes:
     def damping_ratio(self) -> np.ndarray:
         return -self.eigenvalues.real / np.abs(self.eigenvalues)
 
+    @property
+    def translation_share(self) -> np.ndarray:
+        """Each mode's kinetic-energy share in the hub's translation c (0 with the hub held)."""
+        return self.shares[:, 4] if self.shares.shape[1] > 4 else np.zeros(len(self.shares))
+
 
 def _label(shares: np.ndarray) -> str:
-    """The dominant group, and any other with at least 20 % (as lzeebe.linearize labels)."""
+    """The dominant group, and any other with at least 20 % (as lzeebe.linearize labels), of
+    the four GROUPS (the shares renormalized over them)."""
+    shares = shares / shares.sum()
     order = np.argsort(-shares)
     return " + ".join(GROUPS[g] for g in order if g == order[0] or shares[g] >= 0.2)
 
 
 def linearize(st: Structure, keep: int = 40, tol: float = 1e-13) -> FemModes:
-    """Equilibrium by Newton's method from θ = 0, d = 0 (minimum-norm steps); then the
+    """Equilibrium by Newton's method from θ = 0, d = 0, c = 0 (minimum-norm steps); then the
     eigenvalues of the linearization there, the ``keep`` lowest oscillatory ones (Im λ > 0),
-    refined, with their labels and kinetic-energy shares."""
-    q, qd, lag, force = st.lagrangian()
+    refined, with their labels and kinetic-energy shares.
+
+    With a free hub the along-track position of the whole mass is neutral (any point of the
+    orbit is an equilibrium of Hill's equations, ∂V/∂c has no along-track part): each Newton
+    step then also solves the linearized pin ℓ_b·(M r_cm) = 0 (the mass centre's along-track
+    position at O), one more row of the least-squares system, which makes the step unique.
+    The radial and cross-track positions of the mass centre are left to the equations."""
+    q, qd, qdd, lag, force = st.lagrangian()
     n = st.n_dof
     z = ca.vertcat(q, qd)
     hess, grad = ca.hessian(lag, z)
-    fn = ca.Function("fem", [q, qd], [hess, ca.jacobian(force, z), grad[:n] + force])
+    fn = ca.Function(
+        "fem",
+        [q, qd, qdd],
+        [hess, ca.jacobian(force, z), grad[:n] + force, ca.jacobian(force, qdd)],
+    )
     zero = np.zeros(n)
 
     def at(x):
-        h, fz, r = (np.array(v) for v in fn(x, zero))
+        h, fz, r, fa = (np.array(v) for v in fn(x, zero, zero))
         # E = d/dt ∂L/∂q̇ − ∂L/∂q − Q linearized at q̇ = q̈ = 0: M δq̈ + D δq̇ + K δq
         lqq, lqd, ldd = h[:n, :n], h[n:, :n], h[n:, n:]
-        return ldd, lqd - lqd.T - fz[:, n:], -lqq - fz[:, :n], -r.ravel()
+        return ldd, lqd - lqd.T - fz[:, n:], -lqq - fz[:, :n], -r.ravel(), fa
+
+    pin = None
+    if st.free:  # ℓ_b·(M r_cm) and its gradient
+        along = ca.dot(dcm(q[:3])[:, 1], st.first_moment(q))
+        pin = ca.Function("pin", [q], [along, ca.gradient(along, q)])
 
     x = zero.copy()
     for _ in range(30):  # minimum-norm steps: a neutral attitude (no gravity) is no obstacle
-        _, _, kk, r = at(x)
-        step = np.linalg.lstsq(kk, -r, rcond=1e-14)[0]
+        _, _, kk, r, _ = at(x)
+        if pin is None:
+            step = np.linalg.lstsq(kk, -r, rcond=1e-14)[0]
+        else:
+            g, dg = (np.array(v).ravel() for v in pin(x))
+            step = np.linalg.lstsq(np.vstack([kk, dg]), -np.r_[r, g], rcond=1e-14)[0]
         x = x + step
         if np.linalg.norm(step) <= tol * max(1.0, np.linalg.norm(x)):
             break
-    mm, dd, kk, r = at(x)
-    mm = 0.5 * (mm + mm.T)
+    ldd, dd, kk, r, fa = at(x)
+    mm = 0.5 * (ldd + ldd.T) - fa  # −∂Q/∂q̈: the root's acceleration in the axial load (free hub)
     # first guesses: the pencil [[0, 1], [−K, −D]] − λ[[1, 0], [0, M]] (QZ); then Newton on
     # (λ²M + λD + K)v = 0 in these coordinates, where the slow modes keep their digits
     eye, nil = np.eye(n), np.zeros((n, n))
@@ -348,6 +440,8 @@ def linearize(st: Structure, keep: int = 40, tol: float = 1e-13) -> FemModes:
         np.block([[nil, eye], [-kk, -dd]]), np.block([[eye, nil], [nil, mm]])
     )
     ok = np.isfinite(lam) & (lam.imag > 0)
+    if st.free:  # the double root 0 of Hill's along-track drift, ±√(rounding) in QZ: not a mode
+        ok &= np.abs(lam) > ZERO_ROOT * st.omega
     pick = np.flatnonzero(ok)[np.argsort(lam.imag[ok])][:keep]
     refined = [refine(mm, dd, kk, lam[k], vec[:n, k]) for k in pick]
     lam_r = np.array([lr for lr, _, _ in refined])
@@ -364,9 +458,20 @@ def linearize(st: Structure, keep: int = 40, tol: float = 1e-13) -> FemModes:
         shares.append(energy / energy.sum())
     shares = np.array(shares)
     tips = np.array([[x[sv][-2], x[sw][-2]] for sv, sw in st.slices()])
+    extra = {}
+    if st.free:
+        ell = np.array(ca.Function("l", [q], [dcm(q[:3])])(x))
+        moment = np.array(ca.Function("m", [q], [st.first_moment(q)])(x)).ravel()
+        slow = lam[np.isfinite(lam) & (np.abs(lam) <= ZERO_ROOT * st.omega)]
+        extra = {
+            "hub_offset_m": x[st.translation()].copy(),
+            "mass_centre_m": ell.T @ moment / st.total_mass,  # orbital axes (a, b, c)
+            "zero_roots": np.sort_complex(slow),
+        }
     return FemModes(
         next(iter(st.beams)).n_el, n, x, float(np.linalg.norm(r)), tips, lam_r,
-        np.array([c for _, _, c in refined]), tuple(_label(s) for s in shares), shares,
+        np.array([c for _, _, c in refined]), tuple(_label(s[:4]) for s in shares), shares,
+        **extra,
     )  # fmt: skip
 
 
@@ -408,4 +513,5 @@ def _group_masks(st: Structure) -> list[np.ndarray]:
     idx = np.arange(st.n_dof)
     v = np.concatenate([idx[sv] for sv, _ in st.slices()])
     w = np.concatenate([idx[sw] for _, sw in st.slices()])
-    return [np.array([0, 1]), np.array([2]), v, w]
+    groups = [np.array([0, 1]), np.array([2]), v, w]
+    return groups + [idx[st.translation()]] if st.free else groups
