@@ -12,7 +12,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from . import cases, convergence, jacobi, kane, linear, modes, orbit, shadow
+from . import cases, convergence, hub, jacobi, kane, linear, modes, orbit, shadow
 from .paths import DOCS, QUICK_OUT
 from .report import Context, Section, log, log_summary, write_document
 
@@ -40,7 +40,11 @@ def parser() -> argparse.ArgumentParser:
         default=None,
         help="keep the simulation output folders here (default: a temporary folder)",
     )
-    ap.add_argument("--only", default="1234567", help="run only these checks (e.g. 45)")
+    ap.add_argument(
+        "--only",
+        default="12345678",
+        help="run only these checks (e.g. 45; 7 is sections 7 and 8, 8 is section 9)",
+    )
     return ap
 
 
@@ -78,6 +82,8 @@ def run_checks(ctx: Context, only: str) -> list[Section]:
     if "7" in only:
         run_check(shadow, ctx, sections)
         run_check(orbit, ctx, sections)
+    if "8" in only:
+        run_check(hub, ctx, sections)
     return sections
 
 
