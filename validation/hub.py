@@ -21,11 +21,13 @@ import dataclasses
 import math
 import re
 import subprocess
+import sys
 import time
 from dataclasses import dataclass
 
 import numpy as np
 from matplotlib.figure import Figure
+from scipy import optimize
 
 import lzeebe
 
@@ -58,6 +60,8 @@ SHIFT_TOL = 0.05  # 9d: |Δω_model − Δω_FEM| ≤ 5 % of Δω_FEM where the 
 SHIFT_MIN = 1e-3
 
 CASE_TIP_HUBS_KG = (20.0, 1.0)
+M2_DIR = ROOT / "build" / "hub-m2"  # the free-hub model with m = 2, derived on demand (ignored)
+M2_HUBS_KG = (1.0, 20.0)
 FREE = ["model.free_hub=true"]
 
 
@@ -139,6 +143,68 @@ def truncation(sc: lzeebe.Scenario, meshes) -> tuple[Truncation, Hill | None]:
 
 
 @dataclass(frozen=True)
+class TwoModes:
+    """The free-hub model with two modes per boom and direction (derived on demand into
+    M2_DIR, not committed), linearized at one hub mass."""
+
+    mass_kg: float
+    omega_rad_s: np.ndarray  # its oscillatory frequencies, ascending
+    residual: float  # |f| at its equilibrium
+    derive_s: float  # the wall time of `lzeebe derive` (0: the folder was current)
+
+
+def derive_command() -> list[str]:
+    return [sys.executable, "-m", "lzeebe", "derive", "--booms", "3", "--modes", "2",
+            "--free-hub", "--out", str(M2_DIR)]  # fmt: skip
+
+
+def model_m2() -> tuple[lzeebe.Model, float]:
+    """generated/booms3m2h in M2_DIR, derived first if it is missing or stale (16 min on the
+    shared 2-core machine, 9 min of CPU); (the model, the derivation's wall time)."""
+
+    def load():
+        return lzeebe.load_model(
+            3, "euler", keys=["f", "jac_f_x"], modes=2, free_hub=True, generated_dir=M2_DIR,
+            backend="serialized",
+        )  # fmt: skip
+
+    try:
+        return load(), 0.0
+    except lzeebe.ModelError:
+        log(f"  deriving the free-hub model with m = 2 into {M2_DIR} …")
+        t0 = time.perf_counter()
+        subprocess.run(derive_command(), cwd=ROOT, check=True, capture_output=True)
+        return load(), time.perf_counter() - t0
+
+
+def two_modes(model: lzeebe.Model, mass: float, derive_s: float) -> TwoModes:
+    """The equilibrium (Levenberg–Marquardt on f = 0 from the rigid one, as lzeebe.linearize
+    starts) and the eigenvalues of ∂f/∂x there, radiation off."""
+    zeros = "[" + ", ".join(["0.0"] * 12) + "]"
+    sc = lzeebe.load_scenario(
+        SCENARIO, [*free(mass), "model.modes_per_boom=2", f"initial.q={zeros}",
+                   f"initial.q_rate={zeros}"],
+    )  # fmt: skip
+    craft = lzeebe.Spacecraft.from_scenario(sc)
+    p = craft.parameter_vector(model.parameters)
+    lay = model.layout
+
+    def f(x):
+        return np.array(model.call("f", x, 0.0, p, 0.0), dtype=float).ravel()
+
+    def jac(x):
+        return np.array(model.call("jac_f_x", x, 0.0, p, 0.0), dtype=float)
+
+    x0 = lay.assemble(
+        np.zeros(lay.n_q), [0.0, 0.0, craft.orbital_rate_rad_s], np.zeros(lay.n_q), np.zeros(3)
+    )
+    sol = optimize.root(f, x0, jac=jac, method="lm", options={"xtol": 1e-15, "ftol": 1e-15})
+    lam = np.linalg.eigvals(jac(sol.x))
+    w = np.sort(lam.imag[lam.imag > 1e-9 * np.abs(lam)])
+    return TwoModes(mass, w, float(np.linalg.norm(f(sol.x))), derive_s)
+
+
+@dataclass(frozen=True)
 class CaseTips:
     """Case 2A with one hub: the largest |v2|, |v3| of the run and of its first orbit."""
 
@@ -162,6 +228,8 @@ class HubFigures:
     cases: tuple[CaseTips, ...]
     kane: kane.KaneFigures | None
     kane_agree: list  # (booms, hub model, [A], {X}) of the free-hub cases
+    two: dict  # hub mass → TwoModes (empty with --quick)
+    derivation_reference: dict  # hub mass → the derivation's-load FEM, extrapolated (rad/s)
 
     @property
     def omega(self) -> float:
@@ -257,12 +325,16 @@ def compute(ctx: Context) -> HubFigures:
     meshes = QUICK_MESHES if ctx.quick else MESHES
     base = lzeebe.load_scenario(SCENARIO)
     fixed, _ = truncation(base, meshes)
-    frees, hills, loads = {}, {}, {}
+    frees, hills, loads, refs = {}, {}, {}, {}
     for mass in HUB_MASSES_KG:
         sc = lzeebe.load_scenario(SCENARIO, free(mass))
         frees[mass], hills[mass] = truncation(sc, meshes)
-        st = Structure.from_scenario(sc, meshes[-1], root_load=False)
-        loads[mass] = split(linearize(st, keep=KEEP))[0]
+        coarse, fine = (
+            split(linearize(Structure.from_scenario(sc, n, root_load=False), keep=KEEP))[0]
+            for n in meshes[-2:]
+        )
+        loads[mass] = fine
+        refs[mass] = fine.omega_rad_s + (fine.omega_rad_s - coarse.omega_rad_s) / 15
     heavy = lzeebe.load_scenario(SCENARIO, free(HEAVY_KG))
     heavy_fem = split(linearize(Structure.from_scenario(heavy, meshes[-1]), keep=KEEP))[0]
     cases = [case_tips(ctx, "fixed hub (the report's)", [])]
@@ -271,6 +343,10 @@ def compute(ctx: Context) -> HubFigures:
     if kf is not None:
         log(f"  Kane, free hub: {kf.final} ({kf.wall:.0f} s)")
     agree = [a for a in kf.agree if a[1] == "free"] if kf is not None else []
+    two = {}
+    if not ctx.quick:
+        model, wall = model_m2()
+        two = {m: two_modes(model, m, wall) for m in M2_HUBS_KG}
     return HubFigures(
         meshes,
         fixed,
@@ -282,6 +358,8 @@ def compute(ctx: Context) -> HubFigures:
         tuple(cases),
         kf,
         agree,
+        two,
+        refs,
     )
 
 
@@ -372,11 +450,78 @@ def rows(f: HubFigures) -> list[Row]:
             all(s <= SHIFT_TOL for s in shift.values()),
         ),
         Row(
+            "9e Free hub: the root's axial load (finding)",
+            "reported: the derivation leaves out the moving root's load",
+            _two_measured(f),
+            None,
+        ),
+        Row(
             "9g Free hub: Kane's method",
             "the free-hub cases of check 3 pass ([A], {X} < 1e-10)",
             _kane_measured(f),
             kane_ok,
         ),
+    ]
+
+
+N_TWO = 6  # the modes compared with m = 2: attitude and the three that move the hub
+
+
+def _two_errors(f: HubFigures, mass: float) -> tuple[np.ndarray, np.ndarray]:
+    """m = 2's relative errors against the FEM with the complete load and with the
+    derivation's, over its first N_TWO modes."""
+    w = f.two[mass].omega_rad_s[:N_TWO]
+    full, deriv = f.free[mass].reference[:N_TWO], f.derivation_reference[mass][:N_TWO]
+    return (w - full) / full, (w - deriv) / deriv
+
+
+def _two_measured(f: HubFigures) -> str:
+    if not f.two:
+        return "m = 2 not run (--quick)"
+    parts = []
+    for m in f.two:
+        full, deriv = _two_errors(f, m)
+        parts.append(
+            f"{m:g} kg: m = 2 off the complete-load FEM by ≤ {np.max(np.abs(full)):.1e}, "
+            f"off the derivation's-load FEM by ≤ {np.max(np.abs(deriv)):.1e}"
+        )
+    return "; ".join(parts)
+
+
+def _two_text(f: HubFigures) -> list[str]:
+    if not f.two:
+        return [
+            "*Two modes per boom* (the free-hub model with m = 2, derived on demand): not run",
+            "with --quick.",
+            "",
+        ]
+    wall = max(t.derive_s for t in f.two.values())
+    made = f"derived for this run in {wall:.0f} s" if wall > 0 else "already derived and current"
+    out = []
+    for k in range(N_TWO):
+        r = [str(k + 1), f.free[M2_HUBS_KG[0]].finest.labels[k]]
+        for m in f.two:
+            full, deriv = _two_errors(f, m)
+            r += [sig(f.two[m].omega_rad_s[k]), err(full[k]), err(deriv[k])]
+        out.append(r)
+    header = ["#", "mode"]
+    for m in f.two:
+        header += [f"{m:g} kg: m = 2", "against complete load", "against derivation's load"]
+    return [
+        "*Two modes per boom* tell the two loads apart, where one mode's truncation hides",
+        "the difference: the free-hub model with m = 2 (`"
+        + " ".join(["lzeebe", *derive_command()[3:-1]])
+        + " build/hub-m2`,",
+        f"{made}; not committed), linearized here as `lzeebe.linearize` does (its",
+        "equilibrium by Levenberg–Marquardt, residual "
+        + ", ".join(f"{t.residual:.0e}" for t in f.two.values())
+        + "), against the FEM with each load",
+        f"(extrapolated from {f.meshes[-2]} and {f.meshes[-1]} elements):",
+        "",
+        *table(header, out),
+        "The model is the FEM with the derivation's load, to its truncation; the complete",
+        "load is a change of the physics, not of the discretization (see the table above).",
+        "",
     ]
 
 
@@ -532,9 +677,9 @@ def _readings(f: HubFigures) -> list[str]:
     load = np.abs(f.load_effect(light))
     return [
         "- **Which modes move.** Freeing the hub changes the modes whose net first moment is not",
-        "  zero: the boom modes "
+        "  zero: modes "
         + ", ".join(str(k + 1) for k in moving)
-        + f" (with a {light:g} kg hub by "
+        + f" (the pitch and the boom modes that leave the hub unturned; with a {light:g} kg hub by "
         + ", ".join(err(d_fem[k]) for k in moving)
         + " in the FEM). The modes in which the booms",
         "  bend in phase and the hub turns (modes "
@@ -556,10 +701,11 @@ def _readings(f: HubFigures) -> list[str]:
         "  geometric stiffness −b_i K_G1 d, K_G1 = ∫[ρ(X − x) + M] N'N'ᵀ ds, its c̈ and ω̇ parts",
         "  entering the mass matrix. The FEM with the derivation's load instead differs by up",
         f"  to {np.max(load):.1e} (mode {int(np.argmax(load)) + 1}, {light:g} kg hub; the table",
-        "  below): smaller than the m = 1 truncation error of the same modes, so it does not",
-        "  show in the comparison above, but it is a difference of physics, not of",
-        "  discretization. The report's assumption is the same as the derivation's: the",
-        "  tension is that of a boom whose root is on the orbit.",
+        "  below): of the order of the m = 1 truncation error on the pitch, below it on the",
+        "  boom modes, so that one mode per boom cannot tell the two loads apart; two modes",
+        "  per boom can, and follow the derivation's load (below). The report's assumption,",
+        "  for its fixed hub, is the derivation's: the tension of a boom whose root is on the",
+        "  orbit.",
         "",
     ]
 
@@ -643,6 +789,7 @@ def render(ctx: Context, f: HubFigures) -> Section:
         f"one)/ω, the FEM on {b} elements, every hub mass:",
         "",
         *_load_table(f),
+        *_two_text(f),
         "**Case 2A** with a moving hub (`lzeebe simulate scenarios/case2a.toml --set",
         f"run.orbits={base.orbits:g} --set model.free_hub=true --set hub.mass_kg=…`): the",
         "in-plane tip deflections of booms 2 and 3.",
@@ -656,5 +803,5 @@ def render(ctx: Context, f: HubFigures) -> Section:
         + " in the FEM.",
         "",
     )
-    sec.add(*_kane_text(f, sec.rows[4].passed))
+    sec.add(*_kane_text(f, sec.rows[5].passed))
     return sec
