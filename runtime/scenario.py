@@ -739,6 +739,12 @@ put 1 au from the Earth (the orbit geometry holds it at infinity), its radius th
             "booms) it is the report's model. Its equations are checked against Kane's method "
             "on particles whose mass centre is held (tests/derivation/"
             "test_independent_mechanics.py), and the Jacobi integral is conserved.",
+            "The booms' axial load is the fixed hub's (a_i x, x from C): the load that the "
+            "moving root itself puts on the booms is left out. Its free-free frequencies are "
+            "compared with a finite-element model of the whole structure in which the hub "
+            "translates, that load's effect is measured, and so is what the option changes in "
+            "Case 2A, in [docs/validation.md, section 9](validation.md#9-a-hub-that-moves-beyond"
+            "-the-report).",
         ),
     ),
 )
