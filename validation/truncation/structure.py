@@ -32,6 +32,29 @@ nodal values d of every boom; C is fixed on the circular orbit of rate Ω.
 - Damping: the report's distributed c = 2ζω_1ρ on the beam (Eq. 85; the balloon undamped), ω_1
   the fundamental of this FEM's own boom clamped at the root: force −2ζω_1 ∫ρNNᵀds · ḋ.
 
+A moving hub (``model.free_hub``, ``hub.mass_kg``; docs/validation.md section 9). The hub's
+centre C gets three coordinates c, its position from the orbiting reference point O in body
+axes (last in q), and the hub the mass m_h; every boom point is at c + R from O, so that
+
+- T = ½m_h|ω × c + ċ|² + ½ωᵀ[J_hub]ω + ½Σ_i ∫|ω × (c + R) + ċ + u̇|² dm_i, and
+- V_G as above with R → c + R for every mass and the hub's own term m_h(3(ℓ_a·c)² − c·c).
+
+No mass-centre condition is imposed: about a Keplerian point this relative Lagrangian is exact
+to second order, and the whole mass's motion appears as Hill's (Clohessy–Wiltshire) modes,
+decoupled from the rest (in-plane 0, 0, ±iΩ; out-of-plane ±iΩ), with the equilibrium's mass
+centre at O. The along-track position of the mass centre is neutral (∂V/∂c has no along-track
+part, as in Hill's equations): the equilibrium solve pins it, ℓ_b·(M r_cm) = 0, as one more row
+of each least-squares Newton step; the radial and cross-track positions are left free.
+The axial load (assumption: the boom inextensible, its tension the quasi-static one of the
+rigid-body acceleration field, as above) is then that of the points c + x e from O: the load
+per unit mass along e is x a_i + b_i, b_i = e_i·[Ω²(3(ℓ_a·c)ℓ_a − c) − a_C] with
+a_C = c̈ + 2ω × ċ + ω̇ × c + ω × (ω × c) the acceleration of C relative to O, so that
+P(x) = a_i[ρ(X² − x²)/2 + MX] + b_i[ρ(X − x) + M] and the beam gets the further force
+−b_i K_G1 d, K_G1 = ∫[ρ(X − x) + M] N'N'ᵀ ds; its c̈ and ω̇ parts enter the mass matrix
+(−∂Q/∂q̈). ``root_load=False`` leaves b_i out: the derivation's load (a_i x, x from C, as if C
+were on the orbit; derivation/continuum.py). The hub held (``hub_mass`` None) is the model
+above, unchanged.
+
 Gravity gradient, the axial force and damping follow the scenario's switches; the radiation is
 off, as in ``lzeebe.linearize``. The equilibrium (θ, d with q̇ = 0) is found by Newton's method
 from θ = 0, d = 0; the linearization is M δq̈ + D δq̇ + K δq = 0, solved as the eigenvalues of
