@@ -456,6 +456,12 @@ def rows(f: HubFigures) -> list[Row]:
             None,
         ),
         Row(
+            "9f Free hub: what it changes",
+            "reported: Case 2A's largest in-plane tip deflection v2; the modes near 0.2 rad/s",
+            _changes_measured(f),
+            None,
+        ),
+        Row(
             "9g Free hub: Kane's method",
             "the free-hub cases of check 3 pass ([A], {X} < 1e-10)",
             _kane_measured(f),
@@ -523,6 +529,18 @@ def _two_text(f: HubFigures) -> list[str]:
         "load is a change of the physics, not of the discretization (see the table above).",
         "",
     ]
+
+
+def _changes_measured(f: HubFigures) -> str:
+    base = f.cases[0]
+    tips = ", ".join(f"{c.label}: {c.v2_max:.4f} m" for c in f.cases)
+    light = HUB_MASSES_KG[0]
+    d_fem, d_lin = f.shift(light)
+    near = [k for k in _turning(f) if k < N_MODEL]
+    return (
+        f"v2 over {base.orbits:g} orbits: {tips}; modes near 0.2 rad/s, {light:g} kg hub: "
+        f"≤ {np.max(np.abs(d_lin[near])):.1e} (model), ≤ {np.max(np.abs(d_fem[near])):.1e} (FEM)"
+    )
 
 
 def _kane_measured(f: HubFigures) -> str:
@@ -803,5 +821,5 @@ def render(ctx: Context, f: HubFigures) -> Section:
         + " in the FEM.",
         "",
     )
-    sec.add(*_kane_text(f, sec.rows[5].passed))
+    sec.add(*_kane_text(f, sec.rows[-1].passed))
     return sec
