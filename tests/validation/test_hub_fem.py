@@ -117,3 +117,10 @@ def test_the_free_hub_model_against_the_fem():
     d_fem, d_lin = ref[moved] / ref0[moved] - 1, w[moved] / w0[moved] - 1
     assert np.all(np.abs(d_fem) > 0.02)
     np.testing.assert_allclose(d_lin, d_fem, rtol=1e-2)
+
+
+def test_an_equilibrium_lost_in_rounding_is_refused():
+    """A hub of 1e12 kg: M Ω² of the translation swamps the booms' stiffness in the
+    least-squares steps, which then cannot converge; the FEM says so rather than go on."""
+    with pytest.raises(ArithmeticError, match="no equilibrium"):
+        fem(free(1e12))

@@ -73,6 +73,7 @@ import scipy.sparse
 
 GAUSS_POINTS = 4  # exact for the degree-6 integrands (mass, b, geometric stiffness)
 GROUPS = ("roll/yaw (out-of-plane)", "pitch", "boom in-plane", "boom out-of-plane")  # as linearize
+EQUILIBRIUM_TOL = 1e-8  # the equilibrium's residual, relative to that of q = 0 (or 1e-12)
 ZERO_ROOT = 1e-3  # |λ|/Ω below which a free hub's eigenvalue is Hill's double root 0
 TRANSLATION = "hub translation"  # the fifth group of a free hub: c (not a label of linearize's)
 
@@ -444,6 +445,7 @@ def linearize(st: Structure, keep: int = 40, tol: float = 1e-13) -> FemModes:
         pin = ca.Function("pin", [q], [along, ca.gradient(along, q)])
 
     x = zero.copy()
+    start = np.linalg.norm(at(x)[3])
     for _ in range(30):  # minimum-norm steps: a neutral attitude (no gravity) is no obstacle
         _, _, kk, r, _ = at(x)
         if pin is None:
@@ -455,6 +457,8 @@ def linearize(st: Structure, keep: int = 40, tol: float = 1e-13) -> FemModes:
         if np.linalg.norm(step) <= tol * max(1.0, np.linalg.norm(x)):
             break
     ldd, dd, kk, r, fa = at(x)
+    if np.linalg.norm(r) > max(EQUILIBRIUM_TOL * start, 1e-12):  # a hub of 1e12 kg: rounding
+        raise ArithmeticError(f"FEM: no equilibrium (|E| {np.linalg.norm(r):.1e} from {start:.1e})")
     mm = 0.5 * (ldd + ldd.T) - fa  # −∂Q/∂q̈: the root's acceleration in the axial load (free hub)
     # first guesses: the pencil [[0, 1], [−K, −D]] − λ[[1, 0], [0, M]] (QZ); then Newton on
     # (λ²M + λD + K)v = 0 in these coordinates, where the slow modes keep their digits
