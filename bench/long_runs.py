@@ -14,8 +14,12 @@ everything computed so far and a summary.json that says where it stopped) and it
 per orbit over the orbits it completed.
 
 Then the targets: the cost per orbit at the longest run against 20 orbits (≤ 1.3×), the peak RSS
-at the longest run (< 400 MB), and the ``make simulate``-like wall time: the median of 5 whole
-``lzeebe simulate case1 --quiet --out TMP`` processes, 20 orbits (≤ 1.2 s).
+at the longest run (< 400 MB), and the ``make simulate`` time of Case 1 over 20 orbits, from 5
+``lzeebe simulate case1 --quiet --out TMP`` processes: the median of summary.json's
+``total_wall_s`` (≤ 1.2 s; the issue's "total wall", which its table splits into the
+integration, the CSV, the plots and the rest: the interpreter's start-up and imports are not in
+it), the median output_wall_s against integration_wall_s (the output below the integration), and
+for reference the median of the whole processes' wall time.
 
 Peak RSS: ``ru_maxrss`` of each child from ``os.wait4`` (the child's own rusage, unlike
 ``RUSAGE_CHILDREN``, which is the largest of all children so far); without ``os.wait4``,
@@ -63,7 +67,7 @@ def num(x: float) -> str:
 RK4_SET = ('run.integrator="rk4-gill"', f"run.rtol={num(RK4_RTOL)}", f"run.atol={num(RK4_ATOL)}")
 TARGET_PER_ORBIT_RATIO = 1.3  # cost per orbit, longest run ÷ 20 orbits
 TARGET_RSS_MB = 400.0  # peak RSS of the longest run
-TARGET_MAKE_SIMULATE_S = 1.2  # a whole `lzeebe simulate case1 --quiet` process, 20 orbits
+TARGET_MAKE_SIMULATE_S = 1.2  # summary.json total_wall_s of `lzeebe simulate case1 --quiet`
 MAKE_SIMULATE_RUNS = 5
 GRACE_S = 120.0  # after SIGINT, how long a run may take to write what it has
 
@@ -304,22 +308,20 @@ def print_targets(
                 f" — < {TARGET_RSS_MB:g} MB: {verdict(both < TARGET_RSS_MB)}"
             )
     med = statistics.median(make_walls)
-    print(
-        f"  `make simulate`-like: lzeebe simulate case1 --quiet --out TMP (20 orbits), median of "
-        f"{len(make_walls)} processes {med:.2f} s (min {min(make_walls):.2f}, max "
-        f"{max(make_walls):.2f}) — ≤ {TARGET_MAKE_SIMULATE_S:g} s: "
-        f"{verdict(med <= TARGET_MAKE_SIMULATE_S)}"
-    )
     total, integ, output = (
         statistics.median(float(s[k]) for s in summaries)
         for k in ("total_wall_s", "integration_wall_s", "output_wall_s")
     )
     print(
-        f"    the same runs' summary.json (from the call of lzeebe.simulate, the process's start-up"
-        f" and imports not in it), medians: total_wall_s {total:.2f} s — ≤ "
+        f"  `make simulate`: lzeebe simulate case1 --quiet --out TMP (20 orbits), "
+        f"{len(summaries)} processes, medians of summary.json: total_wall_s {total:.2f} s — ≤ "
         f"{TARGET_MAKE_SIMULATE_S:g} s: {verdict(total <= TARGET_MAKE_SIMULATE_S)}; "
         f"output_wall_s {output:.2f} s against integration_wall_s {integ:.2f} s — output below "
         f"integration: {verdict(output < integ)}"
+    )
+    print(
+        f"    the whole processes (start-up and imports too): median {med:.2f} s (min "
+        f"{min(make_walls):.2f}, max {max(make_walls):.2f})"
     )
 
 

@@ -42,8 +42,8 @@ def parser() -> argparse.ArgumentParser:
     )
     ap.add_argument(
         "--only",
-        default="12345678",
-        help="run only these checks (e.g. 45; 7 is sections 7 and 8, 8 is section 9)",
+        default="123456789",
+        help="run only these checks, one digit per section of the document (e.g. 45)",
     )
     return ap
 
@@ -81,8 +81,9 @@ def run_checks(ctx: Context, only: str) -> list[Section]:
         run_check(modes, ctx, sections)
     if "7" in only:
         run_check(shadow, ctx, sections)
-        run_check(orbit, ctx, sections)
     if "8" in only:
+        run_check(orbit, ctx, sections)
+    if "9" in only:
         run_check(hub, ctx, sections)
     return sections
 
