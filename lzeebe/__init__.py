@@ -179,6 +179,9 @@ def audit(n_booms: int = 3, **description):
     ``derived`` and ``report`` as shown, at the report's boom angles for three booms,
     ``difference`` and the computed ``outcome``). Derives the equations first (SymPy).
     ``description``: as for :func:`derive` (``orbit="eccentric"``: the eccentric model's audit).
+    The steps are computed by forked processes, one per core up to 4, where there is
+    ``os.fork``; the environment variable ``LZEEBE_AUDIT_PROCESSES=1`` keeps them in this
+    process (the steps are the same).
 
     >>> steps = lzeebe.audit(3)
     >>> [(st.eq, st.outcome) for st in steps if st.eq == "(27)→(37)"]

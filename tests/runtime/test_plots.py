@@ -91,18 +91,40 @@ def test_the_plots_of_a_helper_that_died_are_drawn_here(tmp_path):
     assert all(p.stat().st_size > 1000 for p in paths)
 
 
-def test_a_group_whose_fork_failed_is_drawn_by_the_helper(tmp_path):
-    """In the helper: a forked drawing that fails (here: its folder cannot be written, the
-    helper's own can) is drawn again by the helper, after its own."""
-    cols, data = table(100)
-    envelope = plots.Envelope.of_table(cols, data)
-    args = (tmp_path, "run", envelope, PERIOD, SHADOWS)
-    groups = (plots.PLOT_FILES[:2], plots.PLOT_FILES[2:])
-    pid, fd = plot_process._fork_drawing((tmp_path / "file", *args[1:]), groups[1])
-    (tmp_path / "file").write_text("not a folder")
-    assert plot_process._fork_result(pid, fd) is None  # the child failed, and said so
-    paths = plot_process._draw_groups(args, groups)
-    assert [p.name for p in paths] == list(plots.PLOT_FILES)
+_FORKS = """
+import sys
+from pathlib import Path
+from lzeebe.runtime import plot_process, plots
+from lzeebe.runtime.trajectory import trajectory_columns
+import numpy as np
+
+tmp = Path(sys.argv[1])
+cols = trajectory_columns(3)
+data = np.zeros((5, len(cols)))
+data[:, 0] = np.arange(5.0)
+envelope = plots.Envelope.of_table(cols, data)
+groups = (plots.PLOT_FILES[:2], plots.PLOT_FILES[2:])
+(tmp / "file").write_text("not a folder")
+pid, fd = plot_process._fork_drawing((tmp / "file", "run", envelope, 5990.0, []), groups[1])
+print(plot_process._fork_result(pid, fd))
+paths = plot_process._draw_groups((tmp / "out", "run", envelope, 5990.0, []), groups)
+print(",".join(p.name for p in paths))
+"""
+
+
+def test_a_forked_drawing_reports_its_failure_and_the_forks_draw_every_group(tmp_path):
+    """In a helper-like process (not this one: pytest is not forked): a fork whose drawing
+    fails (its folder is a file) says so, and the groups drawn by a fork and by the process
+    itself come back in order."""
+    import subprocess
+
+    out = subprocess.run(
+        [sys.executable, "-c", _FORKS, str(tmp_path)], capture_output=True, text=True, check=True
+    )
+    failed, names = out.stdout.split()
+    assert failed == "None"
+    assert names.split(",") == list(plots.PLOT_FILES)
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == sorted(plots.PLOT_FILES)
 
 
 def test_a_plotting_error_is_raised_here_not_lost_in_a_helper(tmp_path):
