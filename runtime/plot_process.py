@@ -216,18 +216,13 @@ def _draw_groups(args: tuple, groups: Sequence[Sequence[str]]) -> list[Path]:
     after the first; an error is raised (the run then draws what is missing, and raises it)."""
     from .plots import plot_envelope
 
-    forks = []
-    rest = list(groups[1:])
-    if hasattr(os, "fork"):
-        for files in rest:
-            forks.append((files, *_fork_drawing(args, files)))
-        rest = []
+    if not hasattr(os, "fork"):  # one process draws every group, in turn
+        return [path for files in groups for path in plot_envelope(*args, files=files)]
+    forks = [(files, *_fork_drawing(args, files)) for files in groups[1:]]
     paths = plot_envelope(*args, files=groups[0])
     for files, pid, fd in forks:
         got = _fork_result(pid, fd)
         paths += got if got is not None else plot_envelope(*args, files=files)
-    for files in rest:
-        paths += plot_envelope(*args, files=files)
     return paths
 
 
