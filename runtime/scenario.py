@@ -91,7 +91,7 @@ SCHEMA: tuple[Key, ...] = (
     Key("orbit.sun_motion", "bool", True, "", "",
         "λ_E advances at one turn per sidereal year"),
     Key("orbit.mu_m3_s2", "number", 3.986004418e14, "m³/s²", "> 0", "μ, Earth's GM"),
-    Key("orbit.earth_radius_m", "number", 6378137.0, "m", "> 0",
+    Key("orbit.earth_radius_m", "number", EARTH_RADIUS_M, "m", "> 0",
         "r_e, the Earth's equatorial radius (WGS 84), for the altitude, the shadow cylinder "
         "and the J2 rates"),
     Key("orbit.eccentricity", "number", 0.0, "", "in [0, 1)",

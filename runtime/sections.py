@@ -14,6 +14,8 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from .kepler import J2_EGM96
+
 __all__ = [
     "BoomSection",
     "EnvironmentSection",
@@ -77,7 +79,7 @@ class OrbitSection:
     eccentricity: float = 0.0
     perigee_argument_deg: float = 0.0
     nodal_precession: bool = False
-    J2: float = 1.08262668e-3
+    J2: float = J2_EGM96
 
     @property
     def orbit_radius_m(self) -> float:
