@@ -42,7 +42,7 @@ def f_cost_us(m: int, repeat: int) -> tuple[float, int]:
     f, dcm = model.evaluator("f"), model.evaluator("dcm")
     full = median_time(timed(lambda: f(x, 10.0, p, 1.0)), repeat)[0]
     empty = median_time(timed(lambda: dcm(x)), repeat)[0]
-    return (full - empty) * 1e6, int(model["f"].n_instructions())
+    return (full - empty) * 1e6, model.manifest.forms["quaternion"].functions["f"].instructions
 
 
 def orbit_cost(m: int, repeat: int) -> tuple[int, float]:

@@ -19,6 +19,7 @@ import casadi as ca
 import sympy as sp
 
 from . import frames
+from .boom_frames import BoomFrameForms, boom_frame_forms, uses_boom_frames
 
 FUNCTION_DOCS = {
     "A": "[A](x, t, p): the mass matrix of Eq. (59), n_x × n_x",
@@ -127,8 +128,11 @@ def state_names(model, form: str) -> list[str]:
     )
 
 
-def build_functions(d, form: str) -> FormFunctions:
-    """All CasADi functions of one attitude form, named ``<model>_<form>_<name>``."""
+def build_functions(d, form: str, boom_frames: BoomFrameForms | None = None) -> FormFunctions:
+    """All CasADi functions of one attitude form, named ``<model>_<form>_<name>``.
+
+    ``boom_frames``: the model's boom-frame forms when already made (they do not depend on the
+    form); made here when the model uses them and none are given."""
     model, s = d.model, d.symbols
     n = model.n_q
     names = state_names(model, form)
@@ -168,10 +172,20 @@ def build_functions(d, form: str) -> FormFunctions:
         wr = sp.Matrix(s.omega) - s.orbit.rate_body(s.dcm)
         rates_expr = frames.quaternion_rates(s.quat, wr)
 
+    # With more than one mode per boom the dynamic block and the forcing are evaluated in each
+    # boom's axes (derivation/boom_frames.py): the same equations in fewer operations.
+    a_dyn_expr, q_star_expr, n_star_expr = d["A_dyn"], d["Q_star"], d["N_star"]
+    if uses_boom_frames(model):
+        bf = boom_frames or boom_frame_forms(d)
+        for batch in (bf.components, bf.polynomials):
+            values = tr.translate([expr for _, expr in batch])
+            tr.env.update({sym: v for (sym, _), v in zip(batch, values, strict=True)})
+        a_dyn_expr, q_star_expr, n_star_expr = bf.A_dyn, bf.Q_star, bf.N_star
+
     m = n + 3
     blocks = {
-        "A_dyn": list(d["A_dyn"]),
-        "X_dyn": list(d["Q_star"]) + list(d["N_star"]),
+        "A_dyn": list(a_dyn_expr),
+        "X_dyn": list(q_star_expr) + list(n_star_expr),
         "rates": list(rates_expr),
         "h": [d["h"]],
         "K": list(d["K"]),

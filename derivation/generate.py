@@ -24,6 +24,7 @@ from lzeebe.manifest import GENERATED_DIR, MANIFEST_NAME, derivation_hash, dumps
 
 from .audit import audit_steps
 from .audit_render import render_markdown
+from .boom_frames import boom_frame_forms, uses_boom_frames
 from .codegen import CORE, FUNCTION_DOCS, build_functions
 from .derive import derive
 from .symbols import ATTITUDE_FORMS, ModelDescription, parameter_doc
@@ -65,8 +66,9 @@ def write_model(root: Path, model: ModelDescription, with_audit: bool = True) ->
     }
     forms = {}
     written = []
+    boom_frames = boom_frame_forms(d) if uses_boom_frames(model) else None
     for form in ATTITUDE_FORMS:
-        ff = build_functions(d, form)
+        ff = build_functions(d, form, boom_frames)
         entries = {}
         for key, fn in ff.functions.items():
             fname = f"{form}_{key}.casadi"
