@@ -129,9 +129,21 @@ def write_model(root: Path, model: ModelDescription, with_audit: bool = True) ->
 def model_readme(model: ModelDescription, forms: dict, params: list[dict]) -> str:
     """The generated functions' signatures, state order and parameter order, for a reader."""
     lines = [
-        f"# generated/{model.name}: {model.n_booms} booms, {model.modes_per_boom} mode per boom"
+        f"# generated/{model.name}: {model.n_booms} booms, {model.modes_per_boom} mode"
+        + ("s" if model.modes_per_boom > 1 else "")
+        + " per boom"
         + (", the hub moving relative to the mass centre" if model.free_hub else ""),
         "",
+        *(
+            [
+                "[A_dyn] and {Q*, N*} are evaluated in each boom's own axes "
+                "(derivation/boom_frames.py): the derivation's equations, each boom's part "
+                "checked exactly to be the same in its axes, in fewer operations.",
+                "",
+            ]
+            if uses_boom_frames(model)
+            else []
+        ),
         *(
             [
                 "The eccentric, precessing orbit (derivation/orbit.py): ψ(t), λ_N(t), the orbital "
