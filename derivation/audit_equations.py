@@ -1,12 +1,13 @@
 """The audit's steps on the equations: Lagrange's equations for q_1 and ω_x step by step
-(40)–(46), Q* (44), N* (52), [A] and {X} (59)–(61), the Jacobi integral (§9), and the
-quaternion form."""
+(40)–(46), Q* (44), N* (52), [A] and {X} (59)–(61), the Jacobi integral (§9), the
+quaternion form, and (with more than one mode per boom) Q* and N* in a boom's own axes, the form
+the generated code evaluates."""
 
 from __future__ import annotations
 
 import sympy as sp
 
-from . import continuum, frames, lagrange, report_forms
+from . import boom_frames, continuum, frames, lagrange, report_forms
 from .audit_step import compared, consistency, derived
 
 
@@ -238,5 +239,56 @@ def quaternion_steps(d, at) -> list:
             "quaternion (61)",
             "ė = ½ e ⊗ (ω − Ωℓ_c(e))" if s.orbit.circular_orbit else "ė = ½ e ⊗ (ω − [ℓ(e)]{ω_o})",
             x_kin,
+        ),
+    ]
+
+
+def boom_frame_steps(d, at) -> list:
+    """Boom 1's parts of Q*_1 and N* in its own axes (derivation/boom_frames.py), for a model
+    generated from them: each shown, and written back in body components (v_e = e_1·v,
+    v_n = n_1·v, v_w = w_1·v for ω, ℓ_a, ℓ_b, ℓ_c, s_b) checked against the derivation's part."""
+    if not boom_frames.uses_boom_frames(d.model):
+        return []
+    s = d.symbols
+    bm = s.booms[0]
+    rot = boom_frames.boom_rotation(bm)
+    comps = boom_frames.boom_components(s, bm)
+    back = {
+        comps[name][k]: (rot[:, k].T * v)[0]
+        for name, v in boom_frames.body_vectors(s).items()
+        for k in range(3)
+    }
+    q_part = boom_frames.split_by_boom(d["Q_star"][0], s.booms)[0][bm.i]
+    q_local = boom_frames.in_boom_axes(q_part, s, bm)
+    n_part = sp.Matrix([boom_frames.split_by_boom(e, s.booms)[0][bm.i] for e in d["N_star"]])
+    n_local = (rot.T * n_part).applyfunc(lambda e: boom_frames.in_boom_axes(e, s, bm))
+    axes = "(e_1, n_1, w_1), v_e = e_1·v, …: the form the generated code evaluates"
+    return [
+        derived(
+            "(45a)",
+            f"Q*_1: boom 1's part in its own axes {axes}",
+            q_local,
+            note="Symbols: w_{1e}, w_{1n}, w_{1w} are ω on e_1, n_1, w_1; la, lb, lc the same for "
+            "ℓ_a, ℓ_b, ℓ_c, and s for the Sun line s_b. No β_1 or γ_1 is left: the boom's part "
+            "is the same physics in any direction. derivation/boom_frames.py checks every "
+            "boom's part of [A_dyn], Q* and N* this way, exactly, before generating f.",
+        ),
+        consistency(
+            "(45a)",
+            "Q*_1: boom 1's part in its axes, written back in body components, is its part of Q*_1",
+            q_local.xreplace(back),
+            q_part,
+            at,
+            general=True,
+        ),
+        derived("(52)", f"N*: boom 1's part in its own axes, R_1ᵀN*_1 {axes}", n_local),
+        consistency(
+            "(52)",
+            "N*: R_1 times boom 1's part in its axes, written back in body components, is its "
+            "part of N*",
+            rot * n_local.xreplace(back),
+            n_part,
+            at,
+            general=True,
         ),
     ]

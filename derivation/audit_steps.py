@@ -1,7 +1,8 @@
 """The audit's steps, group by group in the report's order: frames, booms and mass
 (:mod:`.audit_geometry`), the eccentric orbit (:mod:`.audit_orbit`, empty for the report's
 circular one), energies and forces (:mod:`.audit_energy`), Lagrange's equations and
-the first-order forms (:mod:`.audit_equations`). Each group takes the derivation ``d`` and the
+the first-order forms, and the boom-frame forms of a multi-mode model
+(:mod:`.audit_equations`). Each group takes the derivation ``d`` and the
 report's boom angles ``at`` (empty for a model the report has no forms for) and returns its
 :class:`~.audit_step.AuditStep` list."""
 
@@ -9,6 +10,7 @@ from __future__ import annotations
 
 from .audit_energy import energy_steps, force_steps, gravity_torque_steps
 from .audit_equations import (
+    boom_frame_steps,
     first_order_steps,
     lagrange_closed_steps,
     lagrange_omega_steps,
@@ -29,6 +31,7 @@ GROUPS = (
     lagrange_q_steps,
     lagrange_omega_steps,
     lagrange_closed_steps,
+    boom_frame_steps,
     first_order_steps,
     quaternion_steps,
 )

@@ -100,3 +100,17 @@ def test_horner_form_is_the_same_polynomial():
     assert sp.expand(h - expr) == 0
     assert sp.count_ops(h) < sp.count_ops(sp.expand(expr))
     assert boom_frames.horner_form(sp.Integer(4)) == 4 and boom_frames.horner_form(x) == x
+
+
+def test_the_audit_shows_them_for_a_multimode_model(d3m2, d3):
+    """Boom 1's parts of Q*_1 and N* in its axes: shown, free of β_1 and γ_1, and written back
+    they are the derivation's parts; none for a one-mode model."""
+    from lzeebe.derivation.audit_equations import boom_frame_steps
+
+    steps = boom_frame_steps(d3m2, {})
+    assert [st.kind for st in steps] == ["derived", "consistency"] * 2
+    assert all(st.matches for st in steps if st.kind == "consistency")
+    bm = d3m2.symbols.booms[0]
+    for st in steps[::2]:
+        assert not sp.Matrix([st.derived]).has(bm.beta, bm.gamma)
+    assert boom_frame_steps(d3, {}) == []
