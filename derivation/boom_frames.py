@@ -147,8 +147,8 @@ def check_covariant(body, local, rank: int, s, boom) -> None:
     """That ``body`` (boom i's part, body components) equals ``local`` (:func:`in_boom_axes`)
     rotated back: a scalar (rank 0) equals it, a vector (rank 1) is R_i times it, a tensor
     (rank 2) R_i · local · R_iᵀ. Exact, in rational numbers, at the rotations of
-    ``_CHECK_ANGLES``, each with random rational values of every other symbol (a polynomial
-    identity that fails fails at a random point but for a set of measure zero); ValueError if
+    ``_CHECK_ANGLES``, each with random rational values of every other symbol (an identity
+    between rational functions that does not hold fails at almost every point); ValueError if
     not."""
     body, local = sp.Matrix(body), sp.Matrix(local)
     vectors, comps = body_vectors(s), boom_components(s, boom)
