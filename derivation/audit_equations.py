@@ -271,7 +271,8 @@ def boom_frame_steps(d, at) -> list:
             note="Symbols: w_{1e}, w_{1n}, w_{1w} are ω on e_1, n_1, w_1; la, lb, lc the same for "
             "ℓ_a, ℓ_b, ℓ_c, and s for the Sun line s_b. No β_1 or γ_1 is left: the boom's part "
             "is the same physics in any direction. derivation/boom_frames.py checks every "
-            "boom's part of [A_dyn], Q* and N* this way, exactly, before generating f.",
+            "boom's part of [A_dyn], Q* and N* so, in exact rational arithmetic at random "
+            "points, before generating f; the next step checks this one symbolically.",
         ),
         consistency(
             "(45a)",

@@ -137,8 +137,8 @@ def model_readme(model: ModelDescription, forms: dict, params: list[dict]) -> st
         *(
             [
                 "[A_dyn] and {Q*, N*} are evaluated in each boom's own axes "
-                "(derivation/boom_frames.py): the derivation's equations, each boom's part "
-                "checked exactly to be the same in its axes, in fewer operations.",
+                "(derivation/boom_frames.py): the derivation's equations in fewer operations, "
+                "each boom's part checked in exact rational arithmetic to be the same there.",
                 "",
             ]
             if uses_boom_frames(model)
