@@ -50,18 +50,34 @@ _CHECK_ANGLES = (
 
 
 @dataclass(frozen=True)
+class BoomBlock:
+    """Boom i's parts of [J] and [K*] in its axes: [J]⁽ⁱ⁾ (3 × 3) and [K*]⁽ⁱ⁾ (3 × its 2m
+    coordinates, whose indices in q are ``columns``), with R_i = ``rotation``."""
+
+    rotation: sp.Matrix
+    inertia: sp.Matrix
+    momentum: sp.Matrix
+    columns: tuple
+
+
+@dataclass(frozen=True)
 class BoomFrameForms:
     """The dynamic block and forcing of Eqs. (45a), (52) rewritten boom by boom.
 
     ``components``: (symbol, expression) pairs, the boom components v⁽ⁱ⁾ = R_iᵀ v of the body
     vectors; ``polynomials``: (symbol, expression) pairs, each boom's parts in those components
-    (Horner form); ``A_dyn``, ``Q_star``, ``N_star`` are written with both."""
+    (Horner form); ``A_dyn``, ``Q_star``, ``N_star`` are written with both. ``hub_inertia``
+    ([J] less the booms' parts) and ``blocks`` (one :class:`BoomBlock` per boom) give [J] and
+    [K*] boom by boom, for the Schur complement; ``blocks`` is empty where [K*] has a part that
+    couples booms."""
 
     components: tuple
     polynomials: tuple
     A_dyn: sp.Matrix
     Q_star: sp.Matrix
     N_star: sp.Matrix
+    hub_inertia: sp.Matrix
+    blocks: tuple
 
 
 def uses_boom_frames(model) -> bool:
@@ -263,28 +279,61 @@ def boom_frame_forms(d) -> BoomFrameForms:
             if parts[bm.i] != 0:
                 q_new[k] += rewrite([parts[bm.i]], 0, bm, f"bfQ{k + 1}b{bm.i}", (1, 1))[0]
 
-    def vector_by_boom(column, stem):
+    def vector_by_boom(column, stem, local=None):
+        """The column in boom frames; ``local``: boom index → its boom-frame part, filled."""
         split = [split_by_boom(e, s.booms) for e in column]
         total = sp.Matrix([rest for _, rest in split])
         for bm in s.booms:
             part = sp.Matrix([parts[bm.i] for parts, _ in split])
             if part != sp.zeros(3, 1):
-                total += boom_rotation(bm) * rewrite(part, 1, bm, f"{stem}{bm.i}", (3, 1))
-        return total
+                inner = rewrite(part, 1, bm, f"{stem}{bm.i}", (3, 1))
+                total += boom_rotation(bm) * inner
+                if local is not None:
+                    local[bm.i] = inner
+        return total, sp.Matrix([rest for _, rest in split])
 
-    n_new = vector_by_boom(n_star, "bfN")
+    n_new = vector_by_boom(n_star, "bfN")[0]
     split = [[split_by_boom(a_dyn[n + r, n + c], s.booms) for c in range(3)] for r in range(3)]
-    j_new = sp.Matrix(3, 3, lambda r, c: split[r][c][1])
+    hub = sp.Matrix(3, 3, lambda r, c: split[r][c][1])
+    j_new, j_local = sp.Matrix(hub), {}
     for bm in s.booms:
         part = sp.Matrix(3, 3, lambda r, c, bm=bm: split[r][c][0][bm.i])
+        j_local[bm.i] = sp.zeros(3, 3)
         if part != sp.zeros(3, 3):
             rot = boom_rotation(bm)
-            j_new += rot * rewrite(part, 2, bm, f"bfJ{bm.i}", (3, 3)) * rot.T
+            j_local[bm.i] = rewrite(part, 2, bm, f"bfJ{bm.i}", (3, 3))
+            j_new += rot * j_local[bm.i] * rot.T
     if (a_dyn[:n, n:] - a_dyn[n:, :n].T).applyfunc(sp.expand) != sp.zeros(n, 3):
         raise ValueError("boom frames: [A_dyn] is not symmetric; its [K*] blocks differ")
-    k_new = sp.Matrix.hstack(*[vector_by_boom(a_dyn[n:, k], f"bfK{k + 1}b") for k in range(n)])
+    columns, k_local, coupled = [], [], False
+    for k in range(n):
+        local: dict = {}
+        total, rest = vector_by_boom(a_dyn[n:, k], f"bfK{k + 1}b", local)
+        columns.append(total)
+        k_local.append(local)
+        coupled = coupled or rest != sp.zeros(3, 1) or len(local) > 1
+    k_new = sp.Matrix.hstack(*columns)
     a_new = sp.Matrix(a_dyn)
     a_new[n:, n:] = j_new
     a_new[n:, :n] = k_new
     a_new[:n, n:] = k_new.T  # [A_dyn] is symmetric: the q rows' ω columns are [K*]ᵀ
-    return BoomFrameForms(tuple(components), tuple(defs), a_new, q_new, n_new)
+    blocks = ()
+    if not coupled:
+        blocks = tuple(
+            BoomBlock(
+                rotation=boom_rotation(bm),
+                inertia=j_local[bm.i],
+                momentum=sp.Matrix.hstack(
+                    *[k_local[k].get(bm.i, sp.zeros(3, 1)) for k in _coordinates(s, bm)]
+                ),
+                columns=tuple(_coordinates(s, bm)),
+            )
+            for bm in s.booms
+        )
+    return BoomFrameForms(tuple(components), tuple(defs), a_new, q_new, n_new, hub, blocks)
+
+
+def _coordinates(s, boom) -> list[int]:
+    """The indices in q of boom i's coordinates (its v modes, then its w modes)."""
+    own = set(boom.qvs + boom.qws)
+    return [k for k, q in enumerate(s.q) if q in own]

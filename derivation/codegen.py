@@ -216,6 +216,8 @@ def build_functions(d, form: str, boom_frames: BoomFrameForms | None = None) -> 
         # The elastic block is [M_q] = 1 − M(∂r_O˚/∂q̇)ᵀ(∂r_O˚/∂q̇), not 1: solve the block.
         dyn = ca.solve(a_dyn, x_dyn)
         dp, domega = dyn[:n], dyn[n:]
+    elif uses_boom_frames(model) and bf.blocks:
+        dp, domega = _schur_by_boom(tr, bf, q_star, n_star)
     else:
         schur = inertia - ca.mtimes(kstar, kstar.T)
         domega = ca.solve(schur, n_star - ca.mtimes(kstar, q_star))
@@ -260,6 +262,31 @@ def build_functions(d, form: str, boom_frames: BoomFrameForms | None = None) -> 
         "dcm": ca.Function(pre + "dcm", [x], [ell_m], ["x"], ["ell"]),
     }
     return FormFunctions(form, names, funcs)
+
+
+def _schur_by_boom(tr, bf, q_star, n_star):
+    """(ṗ, ω̇) of the block solve above, with [J] and [K*] boom by boom (boom_frames.py)::
+
+        [J] − [K*][K*]ᵀ = [J]_hub + Σ_i R_i ([J]⁽ⁱ⁾ − [K*]⁽ⁱ⁾[K*]⁽ⁱ⁾ᵀ) R_iᵀ
+        [K*]Q* = Σ_i R_i [K*]⁽ⁱ⁾ Q*_i,   ṗ_i = Q*_i − [K*]⁽ⁱ⁾ᵀ R_iᵀ ω̇
+
+    (boom i's coordinates only meet its own [K*]⁽ⁱ⁾ columns)."""
+
+    def cas(mat):
+        return _matrix([tr(e) for e in mat], mat.shape)
+
+    schur, kq = cas(bf.hub_inertia), ca.SX.zeros(3, 1)
+    for b in bf.blocks:
+        rot, k_loc, cols = cas(b.rotation), cas(b.momentum), list(b.columns)
+        own = cas(b.inertia) - ca.mtimes(k_loc, k_loc.T)
+        schur += ca.mtimes(ca.mtimes(rot, own), rot.T)
+        kq += ca.mtimes(rot, ca.mtimes(k_loc, q_star[cols]))
+    domega = ca.solve(schur, n_star - kq)
+    dp = ca.SX(q_star)
+    for b in bf.blocks:
+        cols = list(b.columns)
+        dp[cols] = q_star[cols] - ca.mtimes(cas(b.momentum).T, ca.mtimes(cas(b.rotation).T, domega))
+    return dp, domega
 
 
 def _tip_sum(phis, coordinates):

@@ -39,6 +39,28 @@ def test_boom_frame_forms_equal_the_expanded_equations(fixture, request):
             assert np.max(np.abs(a - b)) <= 1e-13 * np.max(np.abs(a))
 
 
+def test_boom_blocks_give_the_inertia_and_the_momentum_matrix(d3m2):
+    """[J] = [J]_hub + Σ R_i[J]⁽ⁱ⁾R_iᵀ and [K*] columns of boom i = R_i[K*]⁽ⁱ⁾, as the Schur
+    complement of the generated f uses them; every coordinate in one boom's block."""
+    bf = boom_frames.boom_frame_forms(d3m2)
+    s = d3m2.symbols
+    n = len(s.q)
+    assert sorted(k for b in bf.blocks for k in b.columns) == list(range(n))
+    inertia = bf.hub_inertia + sum(
+        (b.rotation * b.inertia * b.rotation.T for b in bf.blocks), sp.zeros(3, 3)
+    )
+    kstar = sp.zeros(3, n)
+    for b in bf.blocks:
+        kstar[:, list(b.columns)] = b.rotation * b.momentum
+    rng = np.random.default_rng(3)
+    x, t, p, nu = random_point(d3m2, "quaternion", rng)
+    vals = sympy_values(d3m2, "quaternion", x, t, p, nu)
+    both = forms_values(bf, vals)
+    for derived, rebuilt in [(d3m2["A_dyn"][n:, n:], inertia), (d3m2["A_dyn"][n:, :n], kstar)]:
+        a, b = num(derived, vals), num(rebuilt, both)
+        assert np.max(np.abs(a - b)) <= 1e-13 * np.max(np.abs(a))
+
+
 def test_boom_frame_forms_are_smaller(d3m2):
     """The point of them: fewer operations than the expanded equations (count_ops)."""
     bf = boom_frames.boom_frame_forms(d3m2)
