@@ -51,7 +51,8 @@ def test_boom_blocks_give_the_inertia_and_the_momentum_matrix(d3m2):
     )
     kstar = sp.zeros(3, n)
     for b in bf.blocks:
-        kstar[:, list(b.columns)] = b.rotation * b.momentum
+        for j, k in enumerate(b.columns):
+            kstar[:, k] = b.rotation * b.momentum[:, j]
     rng = np.random.default_rng(3)
     x, t, p, nu = random_point(d3m2, "quaternion", rng)
     vals = sympy_values(d3m2, "quaternion", x, t, p, nu)
