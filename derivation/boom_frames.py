@@ -24,7 +24,8 @@ hub's own terms stay as derived. Each boom-frame polynomial is then evaluated in
 Nothing here changes the equations, only the order of their arithmetic (rounding). The one-mode
 models keep the expanded form (:data:`USE_FROM_MODES`): their generated functions, and with them
 the report's trajectories, stay byte for byte as first generated. With two modes per boom f
-falls from 5,105 to 2,344 SX instructions (bench/functions.py times it).
+falls from 5,105 to 2,044 SX instructions, with the Schur complement of f formed boom by boom
+(:class:`BoomBlock`; bench/functions.py times it).
 """
 
 from __future__ import annotations
