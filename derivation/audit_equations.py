@@ -252,12 +252,7 @@ def boom_frame_steps(d, at) -> list:
     s = d.symbols
     bm = s.booms[0]
     rot = boom_frames.boom_rotation(bm)
-    comps = boom_frames.boom_components(s, bm)
-    back = {
-        comps[name][k]: (rot[:, k].T * v)[0]
-        for name, v in boom_frames.body_vectors(s).items()
-        for k in range(3)
-    }
+    back = dict(boom_frames.component_definitions(s, bm))
     q_part = boom_frames.split_by_boom(d["Q_star"][0], s.booms)[0][bm.i]
     q_local = boom_frames.in_boom_axes(q_part, s, bm)
     n_part = sp.Matrix([boom_frames.split_by_boom(e, s.booms)[0][bm.i] for e in d["N_star"]])

@@ -37,6 +37,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from .booms import boom_axes
+from .symbols import q_index
 
 # Models with at least this many modes per boom are generated from the boom-frame forms.
 USE_FROM_MODES = 2
@@ -113,6 +114,17 @@ def boom_components(s, boom) -> dict:
         )
         for name in body_vectors(s)
     }
+
+
+def component_definitions(s, boom) -> list:
+    """(v⁽ⁱ⁾_k, e_k·v) pairs: each boom component's symbol and its value, R_iᵀ v, in body
+    components."""
+    comps, rot = boom_components(s, boom), boom_rotation(boom)
+    return [
+        (comps[name][k], (rot[:, k].T * v)[0])
+        for name, v in body_vectors(s).items()
+        for k in range(3)
+    ]
 
 
 def own_symbols(boom) -> frozenset:
@@ -246,12 +258,8 @@ def boom_frame_forms(d) -> BoomFrameForms:
     s = d.symbols
     n = len(s.q)
     a_dyn, q_star, n_star = d["A_dyn"], d["Q_star"], d["N_star"]
-    components, defs = [], []
-    for bm in s.booms:
-        comps = boom_components(s, bm)
-        rot = boom_rotation(bm)
-        for name, v in body_vectors(s).items():
-            components += [(comps[name][k], (rot[:, k].T * v)[0]) for k in range(3)]
+    components = [pair for bm in s.booms for pair in component_definitions(s, bm)]
+    defs: list = []
 
     def rewrite(body, rank, bm, stem, shape):
         """Boom bm's part, checked and in Horner form, as new symbols; returns them."""
@@ -283,7 +291,8 @@ def boom_frame_forms(d) -> BoomFrameForms:
     def vector_by_boom(column, stem, local=None):
         """The column in boom frames; ``local``: boom index → its boom-frame part, filled."""
         split = [split_by_boom(e, s.booms) for e in column]
-        total = sp.Matrix([rest for _, rest in split])
+        rest = sp.Matrix([r for _, r in split])
+        total = sp.Matrix(rest)
         for bm in s.booms:
             part = sp.Matrix([parts[bm.i] for parts, _ in split])
             if part != sp.zeros(3, 1):
@@ -291,7 +300,7 @@ def boom_frame_forms(d) -> BoomFrameForms:
                 total += boom_rotation(bm) * inner
                 if local is not None:
                     local[bm.i] = inner
-        return total, sp.Matrix([rest for _, rest in split])
+        return total, rest
 
     n_new = vector_by_boom(n_star, "bfN")[0]
     split = [[split_by_boom(a_dyn[n + r, n + c], s.booms) for c in range(3)] for r in range(3)]
@@ -336,5 +345,4 @@ def boom_frame_forms(d) -> BoomFrameForms:
 
 def _coordinates(s, boom) -> list[int]:
     """The indices in q of boom i's coordinates (its v modes, then its w modes)."""
-    own = set(boom.qvs + boom.qws)
-    return [k for k, q in enumerate(s.q) if q in own]
+    return [q_index(boom.i, d, j, boom.modes) for d in (0, 1) for j in range(1, boom.modes + 1)]

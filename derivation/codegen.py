@@ -275,17 +275,16 @@ def _schur_by_boom(tr, bf, q_star, n_star):
     def cas(mat):
         return _matrix([tr(e) for e in mat], mat.shape)
 
+    blocks = [(cas(b.rotation), cas(b.momentum), list(b.columns), b) for b in bf.blocks]
     schur, kq = cas(bf.hub_inertia), ca.SX.zeros(3, 1)
-    for b in bf.blocks:
-        rot, k_loc, cols = cas(b.rotation), cas(b.momentum), list(b.columns)
+    for rot, k_loc, cols, b in blocks:
         own = cas(b.inertia) - ca.mtimes(k_loc, k_loc.T)
         schur += ca.mtimes(ca.mtimes(rot, own), rot.T)
         kq += ca.mtimes(rot, ca.mtimes(k_loc, q_star[cols]))
     domega = ca.solve(schur, n_star - kq)
     dp = ca.SX(q_star)
-    for b in bf.blocks:
-        cols = list(b.columns)
-        dp[cols] = q_star[cols] - ca.mtimes(cas(b.momentum).T, ca.mtimes(cas(b.rotation).T, domega))
+    for rot, k_loc, cols, _ in blocks:
+        dp[cols] = q_star[cols] - ca.mtimes(k_loc.T, ca.mtimes(rot.T, domega))
     return dp, domega
 
 
